@@ -1,0 +1,53 @@
+#pragma once
+// Hertz-Mindlin with tangential history, restitution-based damping and Coulomb friction:
+// the LIGGGHTS `gran model hertz tangential history` law (../shared/bench/bench_spec.md
+// section 2, doc/physics.md). The damped normal force is not clipped at zero, so it can
+// turn slightly attractive just before separation (as in LIGGGHTS).
+#include <cmath>
+#include <numbers>
+
+#include "kerf/contact/contact_kinematics.hpp"
+#include "kerf/contact/material.hpp"
+#include "kerf/contact/pair_coeffs.hpp"
+#include "kerf/contact/tangential_spring.hpp"
+
+namespace kerf {
+
+struct HertzMindlin {
+  static constexpr const char* kName = "hertz_mindlin";
+  static constexpr int kHistorySize = 3;  ///< tangential spring xi
+  /// Stable time step as a fraction of the Rayleigh time of the smallest particle.
+  static constexpr double kDefaultDtFraction = 0.2;
+  static constexpr double kMaxDtFraction = 0.3;
+  static constexpr const char* kReferenceTimeName = "Rayleigh time";
+
+  static ContactForce compute(const PairCoeffs& c, const ContactKinematics& k, double dt,
+                              double* history) {
+    const double a = std::sqrt(k.r_eff * k.overlap);
+    const double s_n = 2.0 * c.e_star * a;
+    const double damp_n = c.damp_hertz * std::sqrt(s_n * k.m_eff);
+    const double v_n = k.v_rel.dot(k.n);
+    ContactForce out;
+    out.normal = (4.0 / 3.0) * c.e_star * a * k.overlap - damp_n * v_n;
+    const double k_t = 8.0 * c.g_star * a;
+    const double damp_t = damp_n * c.sqrt_st_over_sn;
+    const Vec3 v_t = k.v_rel - v_n * k.n;
+    out.tangential =
+        tangential_spring(history, k.n, v_t, k_t, damp_t, c.friction * std::abs(out.normal), dt);
+    return out;
+  }
+
+  /// Rayleigh time pi r sqrt(rho/G) / (0.1631 nu + 0.8766) of a particle of this material.
+  static double reference_time(const Material& m, double radius, double /*mass*/,
+                               double /*max_kn*/) {
+    return std::numbers::pi * radius * std::sqrt(m.density / m.shear_modulus()) /
+           (0.1631 * m.poisson_ratio + 0.8766);
+  }
+
+  /// Elastic energy stored in a contact: (8/15) E* sqrt(R*) overlap^(5/2).
+  static double normal_energy(const PairCoeffs& c, double r_eff, double overlap) {
+    return (8.0 / 15.0) * c.e_star * std::sqrt(r_eff) * std::pow(overlap, 2.5);
+  }
+};
+
+}  // namespace kerf

@@ -1,0 +1,35 @@
+#pragma once
+// Named materials of particles, walls and tools. Which fields a contact law reads is up
+// to the law (Hertz-Mindlin: E, nu; linear: the stiffnesses); all laws read restitution
+// and friction.
+#include <string>
+#include <vector>
+
+namespace kerf {
+
+struct Material {
+  std::string name;
+  double density = 0.0;               ///< kg/m^3
+  double youngs_modulus = 0.0;        ///< Pa
+  double poisson_ratio = 0.3;         ///< -
+  double restitution = 0.5;           ///< normal coefficient of restitution, (0, 1]
+  double friction = 0.5;              ///< Coulomb coefficient, >= 0
+  double normal_stiffness = 0.0;      ///< N/m, linear law
+  double tangential_stiffness = 0.0;  ///< N/m, linear law (0: 2/7 of normal)
+
+  double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
+};
+
+class MaterialTable {
+ public:
+  int add(Material m);  ///< returns the material id
+  int id(const std::string& name) const;  ///< -1 if absent
+  const Material& operator[](int id) const { return materials_[static_cast<std::size_t>(id)]; }
+  int size() const { return static_cast<int>(materials_.size()); }
+  std::vector<std::string> names() const;
+
+ private:
+  std::vector<Material> materials_;
+};
+
+}  // namespace kerf

@@ -1,0 +1,51 @@
+#pragma once
+// HDF5 checkpoints with parallel I/O (one shared file, each rank writes its slice).
+// Everything needed to continue bit-identically: the kCheckpoint particle fields, pair
+// and surface contact history, step, time and list-build time. Readable on any rank
+// count and by h5py (layout in doc/output.md). Written to "<file>.tmp" and renamed when
+// complete, so a run killed mid-write never corrupts the last good checkpoint.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "kerf/parallel/comm.hpp"
+#include "kerf/particles/history_records.hpp"
+#include "kerf/particles/particle_store.hpp"
+
+namespace kerf {
+
+struct CheckpointMeta {
+  std::int64_t step = 0;
+  double time = 0.0;
+  double dt = 0.0;
+  double list_time = 0.0;   ///< time of the last list build (tool poses of the lists)
+  std::int64_t next_gid = 0;
+  std::int64_t removed = 0;  ///< particles that left the domain so far
+  std::int64_t n_particles = 0;  ///< global count (filled by write/read)
+  int ranks = 1;                 ///< rank count that wrote it (filled by write)
+  std::string deck_yaml;     ///< the resolved deck, for reference
+  std::string version;
+};
+
+/// Collective. Writes the owned particles of every rank, `pair_history` records whose
+/// first gid this rank owns (so each pair is stored once) and all `surface_history`.
+void write_checkpoint(const Comm& comm, const std::filesystem::path& file, CheckpointMeta meta,
+                      ParticleStore& particles, const HistoryRecords& pair_history,
+                      const HistoryRecords& surface_history);
+
+/// Collective. Each rank reads an equal contiguous share of the particles into its owned
+/// range (ghosts cleared; mass, inv_mass, inv_inertia left for the caller to derive) and
+/// the history records that involve a particle of its share.
+CheckpointMeta read_checkpoint(const Comm& comm, const std::filesystem::path& file,
+                               ParticleStore& particles, HistoryRecords& pair_history,
+                               HistoryRecords& surface_history);
+
+/// Checkpoints in `dir` are named ckpt_<step, 12 digits>.h5.
+std::filesystem::path checkpoint_path(const std::filesystem::path& dir, std::int64_t step);
+/// The newest complete checkpoint in dir (highest step), or empty if none.
+std::filesystem::path latest_checkpoint(const std::filesystem::path& dir);
+/// Deletes all but the newest `keep` complete checkpoints (rank 0 only).
+void prune_checkpoints(const std::filesystem::path& dir, int keep);
+
+}  // namespace kerf

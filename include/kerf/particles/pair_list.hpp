@@ -1,0 +1,44 @@
+#pragma once
+// Verlet pair list in canonical order, plus the contact history of each listed pair.
+//
+// Rows follow `order`: the local particles (owned and ghost) sorted by global id. Row k
+// lists the partners of particle order[k] that have a larger global id, sorted by global
+// id, never two ghosts. A force loop that walks rows in order and adds each pair force
+// to both particles therefore sums every particle's pair forces in partner-id order, on
+// any number of ranks: the basis of rank-count-independent bits (doc/architecture.md).
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace kerf {
+
+struct PairList {
+  int stride = 0;                       ///< history doubles per pair
+  std::vector<std::uint32_t> order;     ///< local index of row k
+  std::vector<std::uint32_t> row_start; ///< order.size() + 1 offsets into partner
+  std::vector<std::uint32_t> partner;   ///< local index of the partner
+  std::vector<double> history;          ///< stride per pair, zero when not in contact
+
+  std::size_t n_pairs() const { return partner.size(); }
+  double* hist(std::size_t pair) { return history.data() + pair * static_cast<std::size_t>(stride); }
+  const double* hist(std::size_t pair) const {
+    return history.data() + pair * static_cast<std::size_t>(stride);
+  }
+  void clear() {
+    order.clear();
+    row_start.assign(1, 0);
+    partner.clear();
+    history.clear();
+  }
+};
+
+/// Particles near one wall or tool (owned only, in local-index = global-id order) and
+/// the history of each of those contacts.
+struct SurfaceList {
+  int stride = 0;
+  std::vector<std::uint32_t> particle;
+  std::vector<double> history;
+  double* hist(std::size_t k) { return history.data() + k * static_cast<std::size_t>(stride); }
+};
+
+}  // namespace kerf

@@ -1,0 +1,115 @@
+#pragma once
+// Structure-of-arrays particle store: owned particles in [0, n_owned), ghost copies of
+// other ranks' (or periodic images of own) particles in [n_owned, size()).
+//
+// Every per-particle array is declared once in for_each_field() with flags that say when
+// it travels: in the per-step ghost update, when ghosts are (re)built, when a particle
+// migrates to another rank, in checkpoints and in visual output. Pack/unpack code in
+// `parallel` and `io` is generic over that table, so adding a field is one line.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "kerf/core/vec3.hpp"
+
+namespace kerf {
+
+enum FieldFlag : unsigned {
+  kGhostUpdate = 1u << 0,  ///< copied owner -> ghost every step
+  kGhostBuild = 1u << 1,   ///< copied when a ghost is created
+  kMigrate = 1u << 2,      ///< carried when the owner rank changes
+  kCheckpoint = 1u << 3,   ///< written to / read from HDF5 checkpoints
+  kOutput = 1u << 4,       ///< written to VTK
+};
+
+struct FieldInfo {
+  std::string_view name;
+  unsigned flags;
+};
+
+/// Bits of ParticleStore::flags.
+enum ParticleFlag : std::uint8_t {
+  kFlagNone = 0,
+  kFlagFixed = 1u << 0,  ///< not integrated (held in place)
+};
+
+class ParticleStore {
+ public:
+  // --- fields (all of length size()) ---
+  std::vector<std::int64_t> gid;      ///< global id, unique over ranks, never reused
+  std::vector<std::int32_t> material; ///< index into the material table
+  std::vector<std::uint8_t> flags;    ///< ParticleFlag bits
+  std::vector<double> radius;
+  std::vector<double> mass;
+  std::vector<double> inv_mass;
+  std::vector<double> inv_inertia;  ///< 1 / (2/5 m r^2) for a solid sphere
+  std::vector<Vec3> x;              ///< position; with `image` gives the local-frame position
+  std::vector<Vec3> v;
+  std::vector<Vec3> omega;
+  std::vector<Vec3> f;
+  std::vector<Vec3> torque;
+  /// Position when the lists were last built. Bins, ghosts and lists are a function of
+  /// x_list_ref alone, so a restart rebuilds exactly the lists the original run had.
+  std::vector<Vec3> x_list_ref;
+  /// Periodic image of this copy in box lengths: the copy sits at x + image * L in the
+  /// frame of this rank. Pair separations use raw x and integer image differences so
+  /// that every rank forms them with the same floating-point operations.
+  std::vector<Int3> image;
+
+  template <class Visitor>
+  void for_each_field(Visitor&& visit) {
+    visit(FieldInfo{"gid", kGhostBuild | kMigrate | kCheckpoint | kOutput}, gid);
+    visit(FieldInfo{"material", kGhostBuild | kMigrate | kCheckpoint | kOutput}, material);
+    visit(FieldInfo{"flags", kGhostBuild | kMigrate | kCheckpoint}, flags);
+    visit(FieldInfo{"radius", kGhostBuild | kMigrate | kCheckpoint | kOutput}, radius);
+    visit(FieldInfo{"mass", kGhostBuild | kMigrate}, mass);
+    visit(FieldInfo{"inv_mass", kMigrate}, inv_mass);
+    visit(FieldInfo{"inv_inertia", kMigrate}, inv_inertia);
+    visit(FieldInfo{"x", kGhostUpdate | kGhostBuild | kMigrate | kCheckpoint | kOutput}, x);
+    visit(FieldInfo{"v", kGhostUpdate | kGhostBuild | kMigrate | kCheckpoint | kOutput}, v);
+    visit(FieldInfo{"omega", kGhostUpdate | kGhostBuild | kMigrate | kCheckpoint | kOutput},
+          omega);
+    visit(FieldInfo{"f", kMigrate | kCheckpoint | kOutput}, f);
+    visit(FieldInfo{"torque", kMigrate | kCheckpoint}, torque);
+    visit(FieldInfo{"x_list_ref", kGhostBuild | kMigrate | kCheckpoint}, x_list_ref);
+    visit(FieldInfo{"image", kGhostBuild}, image);
+  }
+
+  std::size_t size() const { return gid.size(); }
+  std::size_t n_owned() const { return n_owned_; }
+  std::size_t n_ghost() const { return size() - n_owned_; }
+
+  /// Resize every field; new entries are value-initialised.
+  void resize(std::size_t n);
+  void reserve(std::size_t n);
+  /// Drop all ghosts (keeps owned particles).
+  void clear_ghosts() { resize(n_owned_); }
+  /// Declare the first n entries owned (call after appending owned particles).
+  void set_n_owned(std::size_t n) { n_owned_ = n; }
+
+  /// Append one owned particle (before any ghosts exist). Returns its index.
+  std::size_t add_owned(std::int64_t gid, std::int32_t material, double radius, double mass,
+                        const Vec3& x, const Vec3& v = Vec3::Zero(),
+                        const Vec3& omega = Vec3::Zero());
+
+  /// Keep the owned particles whose keep[i] is true, in order; ghosts are dropped.
+  void compact_owned(std::span<const std::uint8_t> keep);
+  /// Reorder the owned range: new index k holds old index order[k]. Ghosts are dropped.
+  void permute_owned(std::span<const std::size_t> order);
+  /// Copy entry `from` onto entry `to` for every field.
+  void copy_entry(std::size_t from, std::size_t to);
+
+  /// Heap bytes held by the fields (memory-per-particle reports).
+  std::size_t bytes_allocated() const;
+
+ private:
+  std::size_t n_owned_ = 0;
+};
+
+/// Mass and rotational inertia of a solid sphere.
+double sphere_mass(double density, double radius);
+double sphere_inertia(double mass, double radius);
+
+}  // namespace kerf

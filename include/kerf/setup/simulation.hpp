@@ -1,0 +1,91 @@
+#pragma once
+// Everything a run holds, as plain data: built from a deck by build_simulation(), advanced
+// by the step loop in solvers/, written by io. No behaviour lives here.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kerf/contact/contact_models.hpp"
+#include "kerf/contact/material.hpp"
+#include "kerf/contact/pair_coeffs.hpp"
+#include "kerf/core/box.hpp"
+#include "kerf/geometry/surface_contacts.hpp"
+#include "kerf/parallel/comm.hpp"
+#include "kerf/parallel/decomposition.hpp"
+#include "kerf/particles/history_records.hpp"
+#include "kerf/particles/pair_list.hpp"
+#include "kerf/particles/particle_store.hpp"
+
+namespace kerf {
+
+struct OutputControl {
+  std::int64_t series_interval = 100;
+  std::int64_t vtk_interval = 0;
+  std::int64_t checkpoint_interval = 0;
+  int checkpoint_keep = 2;
+  double progress_seconds = 5.0;
+};
+
+struct GuardLimits {
+  double max_overlap = 0.1;      ///< overlap / smaller radius
+  double initial_overlap = 0.05; ///< overlap / radius with surfaces at the start
+  double max_speed = 0.0;        ///< m/s (resolved, > 0)
+};
+
+struct BalanceControl {
+  int block_bins = 2;
+  double threshold = 1.25;
+  std::int64_t interval = 2000;
+};
+
+/// How the time step was chosen, for the start-up report and run.json.
+struct TimeStepChoice {
+  double dt = 0.0;
+  double reference_time = 0.0;  ///< the law's critical time (Rayleigh time, sqrt(m/k))
+  std::string reference_name;
+  double fraction = 0.0;        ///< dt / reference_time
+  double max_fraction = 0.0;
+  bool forced_unstable = false;
+};
+
+struct Simulation {
+  Comm comm;
+  std::string name;
+  Box box;
+  Vec3 gravity = Vec3::Zero();
+
+  MaterialTable materials;
+  PairTable pairs;
+  ContactModel model = ContactModel::HertzMindlin;
+  int history_stride = 3;
+  double skin = 0.0;
+  double max_radius = 0.0;  ///< largest particle radius anywhere (bin sizing)
+
+  TimeStepChoice time_step;
+  std::int64_t steps_to_run = 0;  ///< this invocation's target step (absolute)
+
+  ParticleStore particles;
+  Decomposition decomp;
+  PairList pair_list;
+  SurfaceSet surfaces;
+  std::vector<SurfaceList> surface_lists;
+  /// Contact history between list teardown and rebuild (and in checkpoints).
+  HistoryRecords pair_records, surface_records;
+
+  std::int64_t step = 0;
+  double time = 0.0;
+  double list_time = 0.0;        ///< time of the last list build
+  std::int64_t next_gid = 0;     ///< next unused global id
+  std::int64_t n_global = 0;     ///< particles in the run now
+  std::int64_t removed = 0;      ///< particles that left the domain
+  std::int64_t rebuilds = 0;
+
+  OutputControl output;
+  GuardLimits guards;
+  BalanceControl balance;
+
+  double dt() const { return time_step.dt; }
+};
+
+}  // namespace kerf

@@ -1,0 +1,351 @@
+#include "engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "kerf/core/error.hpp"
+#include "kerf/neighbor/pair_list_builder.hpp"
+#include "kerf/parallel/partitioner.hpp"
+#include "kerf/particles/integrator.hpp"
+#include "kerf/particles/pack.hpp"
+
+namespace kerf {
+
+namespace {
+
+std::vector<Vec3> list_offsets(const Simulation& sim) {
+  std::vector<Vec3> out;
+  for (const auto& s : sim.surfaces) out.push_back(s->kinematics().offset(sim.list_time));
+  return out;
+}
+
+double max_tool_shift(const Simulation& sim) {
+  double shift = 0.0;
+  for (const auto& s : sim.surfaces)
+    shift = std::max(shift, (s->offset() - s->kinematics().offset(sim.list_time)).norm());
+  return shift;
+}
+
+// What a rank knows about a guard violation, gathered so rank 0 can name the culprit.
+struct Culprit {
+  double value = -1.0;
+  std::int64_t gid = -1;
+  std::int64_t other = -1;
+  double x[3] = {0, 0, 0};
+  double v[3] = {0, 0, 0};
+};
+
+Culprit worst_of(const Comm& comm, const Culprit& mine) {
+  std::vector<std::byte> bytes(sizeof(Culprit));
+  std::memcpy(bytes.data(), &mine, sizeof(Culprit));
+  const auto all = comm.all_gather(bytes);
+  Culprit best;
+  for (std::size_t off = 0; off + sizeof(Culprit) <= all.size(); off += sizeof(Culprit)) {
+    Culprit c;
+    std::memcpy(&c, all.data() + off, sizeof(Culprit));
+    if (c.value > best.value) best = c;
+  }
+  return best;
+}
+
+std::string vec_text(const double* a) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << a[0] << ", " << a[1] << ", " << a[2] << ")";
+  return s.str();
+}
+
+}  // namespace
+
+void Engine::start() {
+  sim_.decomp = Decomposition(sim_.comm, sim_.box, 2.0 * sim_.max_radius + sim_.skin, sim_.balance.block_bins);
+  for (auto& s : sim_.surfaces) s->set_time(sim_.time);
+  sim_.list_time = sim_.time;
+  sim_.decomp.repartition(sim_.decomp.block_weights(sim_.particles, 1, {}));
+  sim_.pair_records.stride = sim_.surface_records.stride = sim_.history_stride;
+  sim_.pair_list.stride = sim_.history_stride;
+  rebuild(true);
+  compute_forces();
+  accumulate_surface_sums();
+  sums_ = SurfaceSums{};
+}
+
+void Engine::resume() {
+  sim_.decomp = Decomposition(sim_.comm, sim_.box, 2.0 * sim_.max_radius + sim_.skin, sim_.balance.block_bins);
+  for (auto& s : sim_.surfaces) s->set_time(sim_.time);
+  sim_.decomp.repartition(sim_.decomp.block_weights(sim_.particles, 1, {}));
+  sim_.pair_list.stride = sim_.history_stride;
+  // The lists are a function of x_list_ref and list_time, both restored: the same
+  // lists as the uninterrupted run, without touching positions.
+  rebuild(false);
+  last_balance_step_ = sim_.step;
+}
+
+StepFlags Engine::step(bool want_progress) {
+  StepFlags flags;
+  Simulation& s = sim_;
+  const double dt = s.dt();
+  const double t_new = static_cast<double>(s.step + 1) * dt;
+
+  double max_d2 = 0.0, max_v2 = 0.0;
+  bool nan_found = false;
+  {
+    ScopedPhase ph(timers_, Phase::Integrate);
+    max_d2 = verlet_first_half(s.particles, dt, s.gravity);
+    for (std::size_t i = 0; i < s.particles.n_owned(); ++i) {
+      const double v2 = s.particles.v[i].squaredNorm();
+      if (!(v2 <= max_v2)) {
+        if (std::isnan(v2)) nan_found = true;
+        else max_v2 = v2;
+      }
+    }
+    if (std::isnan(max_d2)) nan_found = true;
+    for (auto& surf : s.surfaces) surf->set_time(t_new);
+  }
+
+  // One reduction per step carries the rebuild criterion, the guards and the progress wish.
+  double red[5] = {max_d2, max_v2, nan_found ? 1.0 : 0.0, last_overlap_ratio_,
+                   want_progress ? 1.0 : 0.0};
+  {
+    ScopedPhase ph(timers_, Phase::Comm);
+    MPI_Allreduce(MPI_IN_PLACE, red, 5, MPI_DOUBLE, MPI_MAX, s.comm.raw());
+  }
+  flags.progress = red[4] > 0.0;
+  check_guards(red[1], red[2] > 0.0, red[3]);
+
+  const double half_skin = 0.5 * s.skin;
+  const bool due = red[0] > half_skin * half_skin || max_tool_shift(s) > half_skin;
+  s.time = t_new;
+  if (due) {
+    rebuild(true);
+    flags.rebuilt = true;
+  } else {
+    ScopedPhase ph(timers_, Phase::Comm);
+    s.decomp.update_ghosts(s.particles);
+  }
+  compute_forces();
+  {
+    ScopedPhase ph(timers_, Phase::Integrate);
+    verlet_second_half(s.particles, dt, s.gravity);
+    if (drag_rate_ > 0.0) {
+      const double keep = 1.0 - std::min(1.0, drag_rate_ * dt);
+      for (std::size_t i = 0; i < s.particles.n_owned(); ++i) {
+        s.particles.v[i] *= keep;
+        s.particles.omega[i] *= keep;
+      }
+    }
+  }
+  ++s.step;
+  accumulate_surface_sums();
+  return flags;
+}
+
+void Engine::check_guards(double max_v2, bool nan_found, double overlap_ratio) {
+  Simulation& s = sim_;
+  const bool speed = max_v2 > s.guards.max_speed * s.guards.max_speed;
+  const bool overlap = overlap_ratio > s.guards.max_overlap;
+  if (!nan_found && !speed && !overlap) return;
+  const auto& p = s.particles;
+  Culprit mine;
+  std::string what;
+  if (nan_found) {
+    for (std::size_t i = 0; i < p.n_owned(); ++i)
+      if (!p.x[i].allFinite() || !p.v[i].allFinite()) {
+        mine.value = 1.0;
+        mine.gid = p.gid[i];
+        std::memcpy(mine.x, p.x[i].data(), sizeof(mine.x));
+        std::memcpy(mine.v, p.v[i].data(), sizeof(mine.v));
+        break;
+      }
+    what = "a non-finite position or velocity";
+  } else if (speed) {
+    for (std::size_t i = 0; i < p.n_owned(); ++i) {
+      const double v2 = p.v[i].squaredNorm();
+      if (v2 > mine.value) {
+        mine.value = v2;
+        mine.gid = p.gid[i];
+        std::memcpy(mine.x, p.x[i].data(), sizeof(mine.x));
+        std::memcpy(mine.v, p.v[i].data(), sizeof(mine.v));
+      }
+    }
+  } else {
+    if (last_overlap_ratio_ == overlap_ratio) {
+      mine.value = overlap_ratio;
+      if (pair_stats_.max_overlap_ratio >= surface_stats_.max_overlap_ratio) {
+        mine.gid = pair_stats_.worst_a;
+        mine.other = pair_stats_.worst_b;
+      } else {
+        mine.gid = surface_stats_.worst_gid;
+        mine.other = -2 - surface_stats_.worst_surface;
+      }
+    }
+  }
+  const Culprit c = worst_of(s.comm, mine);
+  std::ostringstream msg;
+  msg.precision(6);
+  msg << "step " << s.step + 1 << " (t = " << s.time << " s): ";
+  if (nan_found) {
+    msg << "particle " << c.gid << " has " << what << ": x = " << vec_text(c.x) << ", v = " << vec_text(c.v)
+        << ". Usually the time step is too large for the stiffness (dt is " << s.time_step.fraction
+        << " of the " << s.time_step.reference_name << ")";
+  } else if (speed) {
+    msg << "particle " << c.gid << " at " << vec_text(c.x) << " moves at " << std::sqrt(c.value)
+        << " m/s, above guards.max_speed = " << s.guards.max_speed
+        << " m/s (energy blow-up; dt is " << s.time_step.fraction << " of the "
+        << s.time_step.reference_name << ")";
+  } else {
+    msg << "overlap / radius reached " << c.value << " (limit guards.max_overlap = " << s.guards.max_overlap
+        << ") between particle " << c.gid << " and ";
+    if (c.other >= 0) msg << "particle " << c.other;
+    else msg << "surface '" << s.surfaces[static_cast<std::size_t>(-2 - c.other)]->name() << "'";
+    msg << ": the contact is too soft for the load, or a tool moves too fast into the bed";
+  }
+  throw GuardError(msg.str());
+}
+
+void Engine::apply_due_maintenance() {
+  Simulation& s = sim_;
+  auto& p = s.particles;
+  const BinGrid& g = s.decomp.grid();
+  const Vec3 len = s.box.length();
+  std::vector<std::uint8_t> keep(p.n_owned(), 1);
+  bool any_gone = false;
+  for (std::size_t i = 0; i < p.n_owned(); ++i) {
+    Int3 wrap{};
+    g.locate(p.x[i], wrap);
+    for (int d = 0; d < 3; ++d)
+      if (wrap[d] != 0) p.x[i][d] += wrap[d] * len[d];
+    if (!s.box.inside(p.x[i])) {
+      keep[i] = 0;
+      any_gone = true;
+    }
+    p.x_list_ref[i] = p.x[i];
+  }
+  std::int64_t gone = 0;
+  if (any_gone) {
+    gone = static_cast<std::int64_t>(std::count(keep.begin(), keep.end(), 0));
+    p.compact_owned(keep);
+  }
+  gone = s.comm.sum(gone);
+  s.removed += gone;
+  s.n_global -= gone;
+  s.list_time = s.time;
+}
+
+void Engine::maybe_rebalance() {
+  Simulation& s = sim_;
+  if (s.comm.size() == 1 || s.step - last_balance_step_ < s.balance.interval) return;
+  last_balance_step_ = s.step;
+  const double mine = timers_.compute_seconds() - compute_at_last_balance_;
+  compute_at_last_balance_ = timers_.compute_seconds();
+  const double mx = s.comm.max(mine), mean = s.comm.sum(mine) / s.comm.size();
+  if (!(mean > 0.0) || mx / mean <= s.balance.threshold) return;
+  // Cost model: a particle costs about as much as eight listed pairs.
+  std::vector<std::int64_t> cost(s.particles.n_owned(), 0);
+  const auto& list = s.pair_list;
+  for (std::size_t k = 0; k < list.order.size(); ++k) {
+    const std::uint32_t i = list.order[k];
+    for (std::uint32_t e = list.row_start[k]; e < list.row_start[k + 1]; ++e) {
+      if (i < s.particles.n_owned()) ++cost[i];
+      if (list.partner[e] < s.particles.n_owned()) ++cost[list.partner[e]];
+    }
+  }
+  s.decomp.repartition(s.decomp.block_weights(s.particles, 8, cost));
+  ++repartitions_;
+}
+
+void Engine::rebuild(bool due) {
+  Simulation& s = sim_;
+  {
+    ScopedPhase ph(timers_, Phase::Neighbor);
+    if (!s.pair_list.order.empty()) collect_pair_history(s.particles, s.pair_list, s.pair_records);
+    if (!s.surface_lists.empty()) collect_surface_history(s.particles, s.surface_lists, s.surface_records);
+    s.pair_list.clear();
+  }
+  if (due) apply_due_maintenance();
+  maybe_rebalance();
+  {
+    ScopedPhase ph(timers_, Phase::Comm);
+    const MigrationStats m = s.decomp.migrate(s.particles, s.pair_records, s.surface_records);
+    migrated_ += m.received;
+    const std::int64_t count = s.comm.sum(static_cast<std::int64_t>(s.particles.n_owned()));
+    if (count != s.n_global)
+      throw GuardError("step " + std::to_string(s.step) + ": " + std::to_string(s.n_global - count) +
+                       " particle(s) lost between ranks in migration (expected " +
+                       std::to_string(s.n_global) + ", found " + std::to_string(count) + ")");
+    s.decomp.build_ghosts(s.particles);
+  }
+  {
+    ScopedPhase ph(timers_, Phase::Neighbor);
+    build_pair_list(s.particles, s.decomp.grid(), s.skin, s.pair_records, s.pair_list);
+    build_surface_lists(s.particles, s.surfaces, list_offsets(s), s.skin, s.history_stride,
+                        s.surface_records, s.surface_lists);
+    s.pair_records.clear();
+    s.surface_records.clear();
+  }
+  ++s.rebuilds;
+}
+
+void Engine::compute_forces() {
+  Simulation& s = sim_;
+  auto& p = s.particles;
+  {
+    ScopedPhase ph(timers_, Phase::Force);
+    std::fill(p.f.begin(), p.f.end(), Vec3::Zero());
+    std::fill(p.torque.begin(), p.torque.end(), Vec3::Zero());
+    dispatch_contact_model(s.model, [&](auto law) {
+      using Law = decltype(law);
+      pair_stats_ = compute_pair_forces<Law>(p, s.pair_list, s.pairs, s.box.length(), s.dt());
+    });
+  }
+  {
+    ScopedPhase ph(timers_, Phase::Walls);
+    dispatch_contact_model(s.model, [&](auto law) {
+      using Law = decltype(law);
+      surface_stats_ = compute_surface_forces<Law>(p, s.surfaces, s.surface_lists, s.pairs, s.dt());
+    });
+  }
+  last_overlap_ratio_ = std::max(pair_stats_.max_overlap_ratio, surface_stats_.max_overlap_ratio);
+}
+
+void Engine::accumulate_surface_sums() {
+  const std::size_t n = sim_.surfaces.size();
+  sums_.force.resize(n, Vec3::Zero());
+  sums_.torque.resize(n, Vec3::Zero());
+  for (std::size_t k = 0; k < n; ++k) {
+    sums_.force[k] += sim_.surfaces[k]->step_force;
+    sums_.torque[k] += sim_.surfaces[k]->step_torque;
+  }
+  ++sums_.steps;
+}
+
+Engine::SurfaceSums Engine::take_surface_sums() {
+  SurfaceSums out = std::move(sums_);
+  sums_ = SurfaceSums{};
+  return out;
+}
+
+std::vector<Vec3> Engine::global_step_forces() const {
+  std::vector<double> buf;
+  for (const auto& s : sim_.surfaces)
+    for (int d = 0; d < 3; ++d) buf.push_back(s->step_force[d]);
+  sim_.comm.sum_in_place(buf);
+  std::vector<Vec3> out;
+  for (std::size_t k = 0; k < sim_.surfaces.size(); ++k) out.emplace_back(buf[3 * k], buf[3 * k + 1], buf[3 * k + 2]);
+  return out;
+}
+
+double Engine::partition_imbalance() const {
+  const auto w = sim_.decomp.block_weights(sim_.particles, 1, {});
+  return sim_.decomp.imbalance(w);
+}
+
+void Engine::collect_history(HistoryRecords& pairs, HistoryRecords& surfaces) const {
+  pairs.stride = surfaces.stride = sim_.history_stride;
+  collect_pair_history(sim_.particles, sim_.pair_list, pairs);
+  collect_surface_history(sim_.particles, sim_.surface_lists, surfaces);
+}
+
+}  // namespace kerf

@@ -1,0 +1,80 @@
+#pragma once
+// The step loop: the one place where particles, decomposition, lists, contact laws and
+// surfaces meet (doc/architecture.md "Step loop"). `kerf run` and `kerf prepare` both
+// advance a Simulation with Engine::step().
+#include <cstdint>
+#include <vector>
+
+#include "kerf/contact/pair_forces.hpp"
+#include "kerf/core/timer.hpp"
+#include "kerf/geometry/surface_contacts.hpp"
+#include "kerf/setup/simulation.hpp"
+
+namespace kerf {
+
+struct StepFlags {
+  bool rebuilt = false;
+  bool progress = false;  ///< rank 0 asked for a progress line this step (global)
+};
+
+class Engine {
+ public:
+  explicit Engine(Simulation& sim) : sim_(sim) {}
+
+  /// Fresh start: partition by particle count, distribute, build lists, forces at t = 0.
+  void start();
+  /// Continue from a checkpoint: same lists as the original run, forces as saved.
+  void resume();
+  /// One velocity-Verlet step. `want_progress` is rank 0's wish, made global.
+  StepFlags step(bool want_progress = false);
+  /// Forces a full rebuild now (sample preparation after changing radii).
+  void force_rebuild() { rebuild(true); }
+  /// Forces on all particles from the current state (after changing particles).
+  void recompute_forces() { compute_forces(); }
+  /// Global viscous drag rate [1/s] on owned particles, for sample preparation only
+  /// (0 in every physical run): v and omega lose rate*dt of themselves per step.
+  void set_drag(double rate) { drag_rate_ = rate; }
+
+  const PhaseTimers& timers() const { return timers_; }
+  const PairForceStats& pair_stats() const { return pair_stats_; }
+  const SurfaceForceStats& surface_stats() const { return surface_stats_; }
+  std::int64_t migrated() const { return migrated_; }
+  std::int64_t repartitions() const { return repartitions_; }
+  /// max/mean of the block weights of the current owner map (particle-count based).
+  double partition_imbalance() const;
+
+  /// Running sums of the surface forces/torques over steps since the last take (this
+  /// rank's share), for time-averaged output.
+  struct SurfaceSums {
+    std::vector<Vec3> force, torque;
+    std::int64_t steps = 0;
+  };
+  SurfaceSums take_surface_sums();
+  /// Per-surface force of the last step summed over ranks (collective).
+  std::vector<Vec3> global_step_forces() const;
+
+  /// Contact history of the current lists as records (for checkpoints).
+  void collect_history(HistoryRecords& pairs, HistoryRecords& surfaces) const;
+
+ private:
+  void rebuild(bool due);
+  void compute_forces();
+  void apply_due_maintenance();
+  void maybe_rebalance();
+  void check_guards(double max_v2, bool nan_found, double overlap_ratio);
+  void accumulate_surface_sums();
+
+  Simulation& sim_;
+  PhaseTimers timers_;
+  PairForceStats pair_stats_;
+  SurfaceForceStats surface_stats_;
+  SurfaceSums sums_;
+  std::int64_t migrated_ = 0;
+  std::int64_t repartitions_ = 0;
+  std::int64_t last_balance_step_ = 0;
+  double compute_at_last_balance_ = 0.0;
+  double last_overlap_ratio_ = 0.0;
+  double drag_rate_ = 0.0;
+};
+
+}  // namespace kerf

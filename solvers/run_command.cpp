@@ -1,0 +1,252 @@
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "engine.hpp"
+#include "kerf/core/deck.hpp"
+#include "kerf/core/error.hpp"
+#include "kerf/core/log.hpp"
+#include "kerf/core/version.hpp"
+#include "kerf/io/checkpoint.hpp"
+#include "kerf/io/run_info.hpp"
+#include "kerf/setup/build_simulation.hpp"
+#include "kerf/setup/deck_schema.hpp"
+#include "run_output.hpp"
+#include "sample_preparation.hpp"
+
+namespace kerf {
+
+namespace {
+
+std::string yaml_text(const YAML::Node& node) {
+  YAML::Emitter e;
+  e << node;
+  return e.c_str();
+}
+
+std::size_t peak_rss_bytes() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmHWM:", 0) == 0) return static_cast<std::size_t>(std::stoull(line.substr(6))) * 1024;
+  return 0;
+}
+
+std::filesystem::path resolve_restart(const RunOptions& opts, const std::filesystem::path& out) {
+  if (opts.restart.empty()) return {};
+  if (opts.restart == "auto") return latest_checkpoint(out / "checkpoint");
+  std::filesystem::path file = opts.restart;
+  if (!std::filesystem::exists(file)) throw InputError("--restart", "checkpoint not found: " + file.string());
+  return file;
+}
+
+/// Particles of a fresh run: from the file, or generated (reusing OUT/bed.h5 when it was
+/// generated with the same settings).
+void initial_particles(const Deck& deck, Simulation& sim, const std::filesystem::path& out) {
+  const DeckView part = deck.root().sub("particles");
+  if (part.str("source") == "file") {
+    load_particles_from_file(deck, sim);
+    return;
+  }
+  const std::string settings = yaml_text(deck.resolved()["particles"]) + "\n" + yaml_text(deck.resolved()["materials"]) +
+                               "\n" + yaml_text(deck.resolved()["walls"]) + "\n" + yaml_text(deck.resolved()["domain"]);
+  const auto bed = out / "bed.h5";
+  if (part.sub("generate").flag("reuse") && bed_settings(bed) == settings) {
+    log::info("particles: reusing the bed in " + bed.string());
+    HistoryRecords a, b;
+    a.stride = b.stride = sim.history_stride;
+    const CheckpointMeta meta = read_checkpoint(sim.comm, bed, sim.particles, a, b);
+    const int mat = sim.materials.id(part.str("material"));
+    const Vec3 v0 = part.vec3("velocity");
+    for (std::size_t i = 0; i < sim.particles.n_owned(); ++i) {
+      sim.particles.material[i] = mat;
+      sim.particles.v[i] = v0;
+      sim.particles.x_list_ref[i] = sim.particles.x[i];
+    }
+    sim.next_gid = meta.next_gid;
+    sim.n_global = meta.n_particles;
+    derive_particle_masses(sim);
+    return;
+  }
+  prepare_bed(deck, sim);
+  if (sim.comm.root()) std::filesystem::create_directories(out);
+  sim.comm.barrier();
+  save_bed(sim, bed, settings);
+  const Vec3 v0 = part.vec3("velocity");
+  for (std::size_t i = 0; i < sim.particles.n_owned(); ++i) sim.particles.v[i] = v0;
+}
+
+void report_start(const Simulation& sim, Engine& engine, bool resumed) {
+  const double imbalance = engine.partition_imbalance();
+  const std::size_t bytes = sim.particles.bytes_allocated() +
+                            sim.pair_list.partner.capacity() * sizeof(std::uint32_t) +
+                            sim.pair_list.history.capacity() * sizeof(double);
+  const double bytes_per = static_cast<double>(sim.comm.sum(static_cast<std::int64_t>(bytes))) /
+                           static_cast<double>(std::max<std::int64_t>(1, sim.n_global));
+  if (!sim.comm.root()) return;
+  const auto& g = sim.decomp.grid();
+  std::ostringstream s;
+  s.precision(4);
+  s << "kerf " << version() << " (" << git_describe() << ") on " << sim.comm.size() << " rank(s)\n"
+    << "  case        " << sim.name << (resumed ? " (resumed at step " + std::to_string(sim.step) + ")" : "") << "\n"
+    << "  particles   " << sim.n_global << ", largest radius " << sim.max_radius << " m\n"
+    << "  contact     " << contact_model_name(sim.model) << ", skin " << sim.skin << " m\n"
+    << "  time step   " << sim.dt() << " s = " << sim.time_step.fraction << " of the " << sim.time_step.reference_name
+    << " (" << sim.time_step.reference_time << " s; stable limit " << sim.time_step.max_fraction << ")"
+    << (sim.time_step.forced_unstable ? "  ** ABOVE THE STABLE LIMIT **" : "") << "\n"
+    << "  steps       " << sim.step << " -> " << sim.steps_to_run << " (" << static_cast<double>(sim.steps_to_run) * sim.dt() << " s)\n"
+    << "  bins        " << g.dims()[0] << " x " << g.dims()[1] << " x " << g.dims()[2] << " of " << g.size().x()
+    << " m, blocks of " << sim.balance.block_bins << "^3, particle imbalance " << imbalance << "\n"
+    << "  memory      " << bytes_per << " bytes/particle (particles + lists)\n"
+    << "  pore water  none (DEM only)\n";
+  for (const auto& surf : sim.surfaces) s << "  surface     " << surf->name() << ": " << surf->describe() << "\n";
+  std::fputs(s.str().c_str(), stdout);
+  std::fflush(stdout);
+}
+
+nlohmann::json run_json(const Deck& deck, const Simulation& sim, const Engine& engine, double wall,
+                        double pss, bool resumed, const std::filesystem::path& restart_from) {
+  nlohmann::json j;
+  j["kerf_version"] = version();
+  j["git"] = git_describe();
+  j["ranks"] = sim.comm.size();
+  j["deck"] = yaml_to_json(deck.resolved());
+  j["model"] = {{"contact", std::string(contact_model_name(sim.model))},
+                {"dt", sim.dt()},
+                {"dt_reference", sim.time_step.reference_name},
+                {"dt_reference_time", sim.time_step.reference_time},
+                {"dt_fraction", sim.time_step.fraction},
+                {"dt_forced_unstable", sim.time_step.forced_unstable},
+                {"skin", sim.skin},
+                {"fluid", "off: DEM only"}};
+  j["run"] = {{"resumed", resumed},
+              {"restart_from", restart_from.string()},
+              {"final_step", sim.step},
+              {"final_time", sim.time},
+              {"particles", sim.n_global},
+              {"removed", sim.removed},
+              {"rebuilds", sim.rebuilds},
+              {"repartitions", engine.repartitions()},
+              {"wall_seconds", wall},
+              {"particle_steps_per_second", pss},
+              {"peak_rss_bytes_rank0", peak_rss_bytes()}};
+  nlohmann::json phases;
+  for (int k = 0; k < static_cast<int>(Phase::Count); ++k)
+    phases[std::string(kPhaseNames[static_cast<std::size_t>(k)])] = engine.timers().get(static_cast<Phase>(k));
+  j["timings_rank0"] = phases;
+  return j;
+}
+
+/// Mean tool forces over the second half of the series rows (the steady part of a cut).
+void print_tool_means(const Simulation& sim, const RunOutput& output) {
+  const auto& rows = output.rows();
+  const auto& cols = output.columns();
+  if (rows.size() < 2) return;
+  const std::size_t from = rows.size() / 2;
+  for (const auto& surf : sim.surfaces) {
+    if (!surf->is_tool()) continue;
+    double mean[3] = {0, 0, 0};
+    for (int d = 0; d < 3; ++d) {
+      const std::string name = surf->name() + "_f" + "xyz"[d];
+      const auto col = static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+      for (std::size_t r = from; r < rows.size(); ++r) mean[d] += rows[r][col];
+      mean[d] /= static_cast<double>(rows.size() - from);
+    }
+    std::printf("mean force on %s (steps %lld-%lld): Fx %.5g N, Fy %.5g N, Fz %.5g N\n", surf->name().c_str(),
+                static_cast<long long>(rows[from - 1][0]) + 1, static_cast<long long>(rows.back()[0]), mean[0],
+                mean[1], mean[2]);
+  }
+}
+
+}  // namespace
+
+int run_command(const RunOptions& opts) {
+  Comm comm(MPI_COMM_WORLD);
+  const std::filesystem::path out = opts.out;
+  const Deck deck = Deck::load(opts.deck, opts.overrides, run_deck_schema());
+  Simulation sim;
+  configure_simulation(deck, comm, sim);
+  if (sim.name.empty()) sim.name = std::filesystem::path(opts.deck).parent_path().filename().string();
+  const std::filesystem::path restart = resolve_restart(opts, out);
+  const bool resumed = !restart.empty();
+  if (resumed) {
+    sim.pair_records.stride = sim.surface_records.stride = sim.history_stride;
+    const CheckpointMeta meta = read_checkpoint(comm, restart, sim.particles, sim.pair_records, sim.surface_records);
+    derive_particle_masses(sim);
+    sim.step = meta.step;
+    sim.time = meta.time;
+    sim.list_time = meta.list_time;
+    sim.next_gid = meta.next_gid;
+    sim.removed = meta.removed;
+    sim.n_global = meta.n_particles;
+    finalize_particle_dependent(deck, sim);
+    if (sim.dt() != meta.dt) {
+      log::warn("the checkpoint was written with dt = " + std::to_string(meta.dt) +
+                " s; continuing with it (the deck gives " + std::to_string(sim.dt()) + " s)");
+      sim.time_step.dt = meta.dt;
+      sim.time_step.fraction = meta.dt / sim.time_step.reference_time;
+    }
+    log::info("restart: " + restart.string() + " (step " + std::to_string(meta.step) + ", written on " +
+              std::to_string(meta.ranks) + " rank(s))");
+  } else {
+    initial_particles(deck, sim, out);
+    finalize_particle_dependent(deck, sim);
+    check_initial_overlaps(sim);
+  }
+  sim.steps_to_run = requested_steps(deck, sim.dt());
+  if (sim.steps_to_run <= 0) throw InputError("time.steps", "nothing to run: set time.steps or time.duration > 0");
+
+  // Everything is checked: only now is the output folder touched.
+  if (comm.root()) std::filesystem::create_directories(out);
+  comm.barrier();
+  Engine engine(sim);
+  if (resumed) engine.resume();
+  else engine.start();
+  report_start(sim, engine, resumed);
+  RunOutput output(sim, engine, out, resumed ? sim.step : -1, yaml_text(deck.resolved()));
+
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last_progress = t0;
+  const std::int64_t first = sim.step;
+  try {
+    while (sim.step < sim.steps_to_run) {
+      bool want = false;
+      if (comm.root() && sim.output.progress_seconds > 0.0) {
+        const auto now = std::chrono::steady_clock::now();
+        if (std::chrono::duration<double>(now - last_progress).count() >= sim.output.progress_seconds) {
+          want = true;
+          last_progress = now;
+        }
+      }
+      const StepFlags flags = engine.step(want);
+      output.after_step(flags.progress);
+    }
+  } catch (const GuardError&) {
+    // Keep the last good checkpoint untouched; write the failed state beside it.
+    const auto file = out / "checkpoint" / ("failed_" + std::to_string(sim.step) + ".h5");
+    try {
+      output.write_checkpoint_now(file);
+      log::error("state at failure written to " + file.string());
+    } catch (const std::exception& e) {
+      log::error(std::string("could not write the failure checkpoint: ") + e.what());
+    }
+    throw;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  output.write_final();
+  const double pss = wall > 0.0 ? static_cast<double>(sim.n_global) * static_cast<double>(sim.step - first) / wall : 0.0;
+  if (comm.root()) {
+    write_json_file(out / "run.json", run_json(deck, sim, engine, wall, pss, resumed, restart));
+    std::printf("done: %lld steps in %.2f s wall, %.4g particle-steps/s, %lld rebuilds, %lld particles\n",
+                static_cast<long long>(sim.step - first), wall, pss, static_cast<long long>(sim.rebuilds),
+                static_cast<long long>(sim.n_global));
+    print_tool_means(sim, output);
+    std::fflush(stdout);
+  }
+  return kExitOk;
+}
+
+}  // namespace kerf

@@ -1,0 +1,156 @@
+#include "run_output.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "kerf/core/log.hpp"
+#include "kerf/core/version.hpp"
+#include "kerf/io/checkpoint.hpp"
+#include "kerf/particles/integrator.hpp"
+
+namespace kerf {
+
+RunOutput::RunOutput(Simulation& sim, Engine& engine, const std::filesystem::path& out,
+                     std::int64_t resume_step, std::string deck_yaml)
+    : sim_(sim), engine_(engine), out_(out), deck_yaml_(std::move(deck_yaml)),
+      series_(out / "series.csv", series_columns(), resume_step, sim.comm.root()),
+      started_(std::chrono::steady_clock::now()) {
+  if (sim.output.vtk_interval > 0) vtk_ = VtkOutput(sim.comm, out / "vtk", resume_step);
+  first_step_ = sim.step;
+  if (resume_step < 0) {
+    write_series_row();
+    if (sim.output.vtk_interval > 0) write_vtk();
+  } else {
+    last_row_step_ = sim.step;
+  }
+}
+
+std::vector<std::string> RunOutput::series_columns() const {
+  std::vector<std::string> c = {"step", "time", "particles", "removed", "kinetic_energy", "contacts",
+                                "surface_contacts", "max_overlap", "rebuilds"};
+  for (const auto& s : sim_.surfaces) {
+    const std::string& n = s->name();
+    if (s->is_tool())
+      for (const char* a : {"_dx", "_dy", "_dz"}) c.push_back(n + a);
+    for (const char* a : {"_fx", "_fy", "_fz"}) c.push_back(n + a);
+    if (s->is_tool()) {
+      for (const char* a : {"_tx", "_ty", "_tz"}) c.push_back(n + a);
+      c.push_back(n + "_power");
+    }
+  }
+  return c;
+}
+
+void RunOutput::write_series_row() {
+  const auto sums = engine_.take_surface_sums();
+  std::vector<double> buf;
+  const auto& p = sim_.particles;
+  buf.push_back(kinetic_energy(p));
+  buf.push_back(engine_.pair_stats().contacts);
+  buf.push_back(static_cast<double>(engine_.surface_stats().contacts));
+  const std::size_t ns = sim_.surfaces.size();
+  for (std::size_t k = 0; k < ns; ++k) {
+    // Mean over the steps since the last row; the current step alone for the first row.
+    const Vec3 f = sums.steps > 0 ? Vec3(sums.force[k] / static_cast<double>(sums.steps))
+                                  : sim_.surfaces[k]->step_force;
+    const Vec3 t = sums.steps > 0 ? Vec3(sums.torque[k] / static_cast<double>(sums.steps))
+                                  : sim_.surfaces[k]->step_torque;
+    for (int d = 0; d < 3; ++d) buf.push_back(f[d]);
+    for (int d = 0; d < 3; ++d) buf.push_back(t[d]);
+  }
+  sim_.comm.sum_in_place(buf);
+  double overlap = std::max(engine_.pair_stats().max_overlap_ratio, engine_.surface_stats().max_overlap_ratio);
+  overlap = sim_.comm.max(overlap);
+  std::vector<double> row = {static_cast<double>(sim_.step), sim_.time, static_cast<double>(sim_.n_global),
+                             static_cast<double>(sim_.removed), buf[0], buf[1], buf[2], overlap,
+                             static_cast<double>(sim_.rebuilds)};
+  for (std::size_t k = 0; k < ns; ++k) {
+    const Surface& s = *sim_.surfaces[k];
+    const double* f = &buf[3 + 6 * k];
+    const double* t = &buf[3 + 6 * k + 3];
+    if (s.is_tool())
+      for (int d = 0; d < 3; ++d) row.push_back(s.offset()[d]);
+    for (int d = 0; d < 3; ++d) row.push_back(f[d]);
+    if (s.is_tool()) {
+      for (int d = 0; d < 3; ++d) row.push_back(t[d]);
+      // Power the tool delivers to the particles: -(force on tool) . velocity.
+      row.push_back(-(f[0] * s.kinematics().velocity[0] + f[1] * s.kinematics().velocity[1] +
+                      f[2] * s.kinematics().velocity[2]));
+    }
+  }
+  series_.write_row(row);
+  if (sim_.comm.root()) rows_.push_back(row);
+  last_row_step_ = sim_.step;
+}
+
+void RunOutput::write_vtk() {
+  vtk_.write_particles(sim_.step, sim_.time, sim_.particles);
+  std::vector<SurfaceMesh> meshes;
+  const auto forces = engine_.global_step_forces();
+  for (std::size_t k = 0; k < sim_.surfaces.size(); ++k) {
+    SurfaceMesh m;
+    m.name = sim_.surfaces[k]->name();
+    sim_.surfaces[k]->triangulate(m.points, m.triangles);
+    m.force = forces[k];
+    meshes.push_back(std::move(m));
+  }
+  vtk_.write_surfaces(sim_.step, sim_.time, meshes);
+}
+
+void RunOutput::write_checkpoint_now(const std::filesystem::path& file) {
+  HistoryRecords pairs, surfaces;
+  engine_.collect_history(pairs, surfaces);
+  CheckpointMeta meta;
+  meta.step = sim_.step;
+  meta.time = sim_.time;
+  meta.dt = sim_.dt();
+  meta.list_time = sim_.list_time;
+  meta.next_gid = sim_.next_gid;
+  meta.removed = sim_.removed;
+  meta.deck_yaml = deck_yaml_;
+  meta.version = version();
+  if (sim_.comm.root()) std::filesystem::create_directories(file.parent_path());
+  sim_.comm.barrier();
+  write_checkpoint(sim_.comm, file, meta, sim_.particles, pairs, surfaces);
+}
+
+void RunOutput::after_step(bool progress_due) {
+  const auto& o = sim_.output;
+  if (sim_.step % o.series_interval == 0) write_series_row();
+  if (o.vtk_interval > 0 && sim_.step % o.vtk_interval == 0) write_vtk();
+  if (o.checkpoint_interval > 0 && sim_.step % o.checkpoint_interval == 0) {
+    write_checkpoint_now(checkpoint_path(out_ / "checkpoint", sim_.step));
+    if (sim_.comm.root()) prune_checkpoints(out_ / "checkpoint", o.checkpoint_keep);
+  }
+  if (progress_due) print_progress();
+}
+
+void RunOutput::write_final() {
+  if (last_row_step_ != sim_.step) write_series_row();
+  series_.flush();
+  if (sim_.output.vtk_interval > 0 && sim_.step % sim_.output.vtk_interval != 0) write_vtk();
+  const auto file = checkpoint_path(out_ / "checkpoint", sim_.step);
+  if (!std::filesystem::exists(file)) write_checkpoint_now(file);
+  if (sim_.comm.root()) prune_checkpoints(out_ / "checkpoint", sim_.output.checkpoint_keep);
+}
+
+void RunOutput::print_progress() {
+  const double ke = sim_.comm.sum(kinetic_energy(sim_.particles));
+  double overlap = std::max(engine_.pair_stats().max_overlap_ratio, engine_.surface_stats().max_overlap_ratio);
+  overlap = sim_.comm.max(overlap);
+  if (!sim_.comm.root()) return;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  const auto done = sim_.step - first_step_;
+  const double pss = wall > 0.0 ? static_cast<double>(sim_.n_global) * static_cast<double>(done) / wall : 0.0;
+  const double eta = done > 0 ? wall / static_cast<double>(done) * static_cast<double>(sim_.steps_to_run - sim_.step) : 0.0;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "step %lld/%lld (%3.0f%%)  t = %.4e s  %.3g particle-steps/s  ETA %dm%02ds  KE = %.3e J  "
+                "max overlap/r = %.2e",
+                static_cast<long long>(sim_.step), static_cast<long long>(sim_.steps_to_run),
+                100.0 * static_cast<double>(sim_.step) / static_cast<double>(std::max<std::int64_t>(1, sim_.steps_to_run)),
+                sim_.time, pss, static_cast<int>(eta / 60), static_cast<int>(std::fmod(eta, 60.0)), ke, overlap);
+  log::info(line);
+}
+
+}  // namespace kerf

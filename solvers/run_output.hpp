@@ -1,0 +1,53 @@
+#pragma once
+// What a run writes while it goes: series.csv rows, VTK files, checkpoints and the
+// progress line. Columns of series.csv are documented in doc/output.md.
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine.hpp"
+#include "kerf/io/series_writer.hpp"
+#include "kerf/io/vtk_output.hpp"
+#include "kerf/setup/simulation.hpp"
+
+namespace kerf {
+
+class RunOutput {
+ public:
+  /// resume_step < 0 for a fresh run.
+  RunOutput(Simulation& sim, Engine& engine, const std::filesystem::path& out, std::int64_t resume_step,
+            std::string deck_yaml);
+
+  /// Call after every step (and once before the first): writes what is due.
+  void after_step(bool progress_due);
+  void write_checkpoint_now(const std::filesystem::path& file);
+  void write_final();  ///< last series row (if not just written), VTK, checkpoint
+  void print_progress();
+
+  struct MeanForces {
+    std::vector<Vec3> force, torque;  ///< per surface, mean over all series rows so far
+  };
+  /// Mean tool force over the window of rows with step in (from, to] (rank 0 values).
+  const std::vector<std::vector<double>>& rows() const { return rows_; }
+  const std::vector<std::string>& columns() const { return series_.columns(); }
+
+ private:
+  void write_series_row();
+  void write_vtk();
+  std::vector<std::string> series_columns() const;
+
+  Simulation& sim_;
+  Engine& engine_;
+  std::filesystem::path out_;
+  std::string deck_yaml_;
+  SeriesWriter series_;
+  VtkOutput vtk_;
+  std::vector<std::vector<double>> rows_;
+  std::int64_t last_row_step_ = -1;
+  std::int64_t first_step_ = 0;
+  std::chrono::steady_clock::time_point started_;
+};
+
+}  // namespace kerf

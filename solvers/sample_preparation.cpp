@@ -1,0 +1,198 @@
+#include "sample_preparation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "engine.hpp"
+#include "kerf/core/error.hpp"
+#include "kerf/core/log.hpp"
+#include "kerf/core/version.hpp"
+#include "kerf/io/checkpoint.hpp"
+#include "kerf/setup/build_simulation.hpp"
+#include "kerf/setup/sample_generator.hpp"
+
+namespace kerf {
+
+namespace {
+
+GenerateSpec read_spec(const DeckView& gen, const Box& box) {
+  GenerateSpec spec;
+  spec.lo = gen.vec3("region_lo");
+  spec.hi = gen.vec3("region_hi");
+  spec.radius_min = gen.real("radius_min");
+  spec.radius_max = gen.real("radius_max");
+  spec.porosity = gen.real("porosity");
+  spec.seed = static_cast<std::uint64_t>(gen.integer("seed"));
+  if (spec.radius_max < spec.radius_min)
+    throw InputError(gen.key_path("radius_max"), "must be >= radius_min (" + std::to_string(spec.radius_min) + " m)");
+  for (int d = 0; d < 3; ++d) {
+    if (!(spec.hi[d] > spec.lo[d])) throw InputError(gen.key_path("region_hi"), "must exceed region_lo in every component");
+    if (spec.lo[d] < box.lo[d] || spec.hi[d] > box.hi[d])
+      throw InputError(gen.key_path("region_lo"), "the region must lie inside the domain");
+    if (spec.hi[d] - spec.lo[d] < 4.0 * spec.radius_max)
+      throw InputError(gen.key_path("region_hi"), "the region must be at least 4 radius_max wide on every axis");
+  }
+  return spec;
+}
+
+void set_scale(Simulation& sim, double scale_now, double scale_new) {
+  auto& p = sim.particles;
+  for (std::size_t i = 0; i < p.n_owned(); ++i) p.radius[i] *= scale_new / scale_now;
+  derive_particle_masses(sim);
+}
+
+void run_steps(Engine& engine, std::int64_t n) {
+  for (std::int64_t k = 0; k < n; ++k) engine.step();
+}
+
+double interior_porosity(const Simulation& sim, const GenerateSpec& spec) {
+  const auto& p = sim.particles;
+  double top = -INFINITY;
+  for (std::size_t i = 0; i < p.n_owned(); ++i) top = std::max(top, p.x[i].z());
+  top = sim.comm.max(top);
+  const double margin = 2.0 * spec.radius_max;
+  Vec3 lo = spec.lo + Vec3::Constant(margin), hi = spec.hi - Vec3::Constant(margin);
+  hi.z() = std::min(hi.z(), top - 2.0 * margin);
+  double solid = 0.0;
+  for (std::size_t i = 0; i < p.n_owned(); ++i) {
+    const Vec3& x = p.x[i];
+    if ((x.array() >= lo.array()).all() && (x.array() <= hi.array()).all())
+      solid += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3);
+  }
+  solid = sim.comm.sum(solid);
+  const Vec3 len = hi - lo;
+  const double volume = len.x() * len.y() * len.z();
+  return volume > 0.0 ? 1.0 - solid / volume : 0.0;
+}
+
+}  // namespace
+
+PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const DeckView part = deck.root().sub("particles");
+  const DeckView gen = part.sub("generate");
+  const GenerateSpec spec = read_spec(gen, sim.box);
+  const int mat = sim.materials.id(part.str("material"));
+  const double porosity_target = spec.porosity;
+
+  // Start at a size where random placement without overlap is easy (5% solid).
+  const double scale0 = std::min(0.9, std::cbrt(0.05 / (1.0 - porosity_target)));
+  if (sim.comm.root()) {
+    auto spheres = place_spheres(spec, scale0);
+    assign_spatial_ids(spheres, sim.box);
+    for (const auto& s : spheres) sim.particles.add_owned(s.gid, mat, scale0 * s.radius, 1.0, s.x);
+  }
+  sim.n_global = sim.comm.sum(static_cast<std::int64_t>(sim.particles.n_owned()));
+  sim.next_gid = sim.n_global;
+  derive_particle_masses(sim);
+  log::info("prepare: " + std::to_string(sim.n_global) + " spheres for porosity " +
+            std::to_string(porosity_target) + ", growing from " + std::to_string(scale0) + " of their size");
+
+  // Time step of the smallest particle at the start size; bins for the final size.
+  finalize_particle_dependent(deck, sim);
+  sim.max_radius = spec.radius_max;
+  if (!(deck.root().sub("contact").real("skin") > 0.0)) sim.skin = 0.1 * (spec.radius_min + spec.radius_max);
+
+  // Growth: closed region, no friction, no gravity, strong drag.
+  const std::size_t n_deck_surfaces = sim.surfaces.size();
+  for (int d = 0; d < 3; ++d)
+    for (int side = 0; side < 2; ++side) {
+      Vec3 point = side == 0 ? spec.lo : spec.hi, normal = Vec3::Zero();
+      normal[d] = side == 0 ? 1.0 : -1.0;
+      sim.surfaces.push_back(std::make_unique<PlaneWall>("prepare_lid", "particles.generate", mat, point, normal));
+    }
+  const PairTable deck_pairs = sim.pairs;
+  const double growth_friction = gen.real("growth_friction");
+  {
+    MaterialTable smooth;
+    for (int m = 0; m < sim.materials.size(); ++m) {
+      Material copy = sim.materials[m];
+      copy.friction = growth_friction;
+      smooth.add(copy);
+    }
+    sim.pairs = PairTable(smooth, {});
+  }
+  const Vec3 gravity = sim.gravity;
+  sim.gravity = Vec3::Zero();
+  Engine engine(sim);
+  engine.start();
+  const double dt = sim.dt();
+  engine.set_drag(1.0 / (200.0 * dt));
+  const int stages = static_cast<int>(std::ceil((1.0 - scale0) / 0.004));
+  const auto steps_per_stage = static_cast<std::int64_t>(std::max(20.0, std::ceil(10.0 * sim.time_step.reference_time / dt)));
+  double scale = scale0;
+  for (int k = 1; k <= stages; ++k) {
+    const double next = scale0 + (1.0 - scale0) * k / stages;
+    set_scale(sim, scale, next);
+    scale = next;
+    engine.force_rebuild();
+    engine.recompute_forces();
+    run_steps(engine, steps_per_stage);
+  }
+  run_steps(engine, 20 * steps_per_stage);
+
+  // Settling: deck walls only, deck friction, gravity, light drag.
+  sim.surfaces.resize(n_deck_surfaces);
+  sim.surface_lists.clear();
+  sim.pairs = deck_pairs;
+  sim.gravity = gravity;
+  engine.set_drag(20.0);
+  engine.force_rebuild();
+  engine.recompute_forces();
+  const auto settle_steps = static_cast<std::int64_t>(std::ceil(gen.real("settle_time") / dt));
+  run_steps(engine, settle_steps);
+
+  auto& p = sim.particles;
+  for (std::size_t i = 0; i < p.n_owned(); ++i) {
+    p.v[i].setZero();
+    p.omega[i].setZero();
+    p.f[i].setZero();
+    p.torque[i].setZero();
+    p.x_list_ref[i] = p.x[i];
+  }
+  p.clear_ghosts();
+  sim.pair_list.clear();
+  sim.surface_lists.clear();
+  sim.step = 0;
+  sim.time = 0.0;
+  sim.list_time = 0.0;
+  sim.rebuilds = 0;
+
+  PreparedBed bed;
+  bed.particles = sim.n_global;
+  bed.porosity = interior_porosity(sim, spec);
+  bed.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  log::info("prepare: settled " + std::to_string(bed.particles) + " particles, interior porosity " +
+            std::to_string(bed.porosity) + " (target " + std::to_string(porosity_target) + "), " +
+            std::to_string(bed.wall_seconds) + " s");
+  return bed;
+}
+
+void save_bed(Simulation& sim, const std::filesystem::path& file, const std::string& settings) {
+  CheckpointMeta meta;
+  meta.next_gid = sim.next_gid;
+  meta.removed = sim.removed;
+  meta.deck_yaml = settings;
+  meta.version = version();
+  HistoryRecords none;
+  none.stride = sim.history_stride;
+  write_checkpoint(sim.comm, file, meta, sim.particles, none, none);
+}
+
+std::string bed_settings(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) return {};
+  try {
+    Comm self(MPI_COMM_SELF);
+    ParticleStore scratch;
+    HistoryRecords a, b;
+    a.stride = b.stride = 3;
+    return read_checkpoint(self, file, scratch, a, b).deck_yaml;
+  } catch (const Error&) {
+    return {};
+  }
+}
+
+}  // namespace kerf

@@ -1,0 +1,62 @@
+#include "kerf/contact/pair_coeffs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace kerf {
+
+double damping_beta(double restitution) {
+  const double le = std::log(restitution);
+  return le / std::sqrt(le * le + std::numbers::pi * std::numbers::pi);
+}
+
+namespace {
+
+double harmonic(double a, double b) { return (a > 0.0 && b > 0.0) ? 2.0 * a * b / (a + b) : 0.0; }
+
+double tangential_stiffness(const Material& m) {
+  return m.tangential_stiffness > 0.0 ? m.tangential_stiffness : m.normal_stiffness * 2.0 / 7.0;
+}
+
+PairCoeffs mix(const Material& a, const Material& b) {
+  PairCoeffs c;
+  if (a.youngs_modulus > 0.0 && b.youngs_modulus > 0.0) {
+    c.e_star = 1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus +
+                      (1.0 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus);
+    c.g_star = 1.0 / ((2.0 - a.poisson_ratio) / a.shear_modulus() +
+                      (2.0 - b.poisson_ratio) / b.shear_modulus());
+  }
+  c.restitution = std::min(a.restitution, b.restitution);
+  c.friction = std::min(a.friction, b.friction);
+  c.kn = harmonic(a.normal_stiffness, b.normal_stiffness);
+  c.kt = harmonic(tangential_stiffness(a), tangential_stiffness(b));
+  return c;
+}
+
+void finish(PairCoeffs& c) {
+  c.beta = damping_beta(c.restitution);
+  c.damp_hertz = -2.0 * std::sqrt(5.0 / 6.0) * c.beta;
+  c.sqrt_st_over_sn = c.e_star > 0.0 ? std::sqrt(4.0 * c.g_star / c.e_star) : 0.0;
+  c.zeta = -c.beta;
+}
+
+}  // namespace
+
+PairTable::PairTable(const MaterialTable& materials, const std::vector<PairOverride>& overrides)
+    : n_(materials.size()), table_(static_cast<std::size_t>(n_ * n_)) {
+  for (int a = 0; a < n_; ++a)
+    for (int b = 0; b < n_; ++b) table_[static_cast<std::size_t>(a * n_ + b)] = mix(materials[a], materials[b]);
+  for (const auto& o : overrides) {
+    for (auto [a, b] : {std::pair{o.material_a, o.material_b}, std::pair{o.material_b, o.material_a}}) {
+      PairCoeffs& c = table_[static_cast<std::size_t>(a * n_ + b)];
+      if (o.restitution) c.restitution = *o.restitution;
+      if (o.friction) c.friction = *o.friction;
+      if (o.normal_stiffness) c.kn = *o.normal_stiffness;
+      if (o.tangential_stiffness) c.kt = *o.tangential_stiffness;
+    }
+  }
+  for (auto& c : table_) finish(c);
+}
+
+}  // namespace kerf

@@ -1,0 +1,365 @@
+#include "kerf/setup/build_simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "kerf/core/error.hpp"
+#include "kerf/core/log.hpp"
+#include "kerf/geometry/surface.hpp"
+#include "kerf/io/checkpoint.hpp"
+#include "kerf/setup/particle_input.hpp"
+
+namespace kerf {
+
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+int material_id(const Simulation& sim, const DeckView& view, const std::string& key) {
+  const std::string name = view.str(key);
+  const int id = sim.materials.id(name);
+  if (id >= 0) return id;
+  std::string msg = "unknown material '" + name + "'";
+  if (auto hint = schema::closest(name, sim.materials.names())) msg += "; did you mean '" + *hint + "'?";
+  else {
+    msg += "; defined materials:";
+    for (const auto& n : sim.materials.names()) msg += " " + n;
+  }
+  throw InputError(view.key_path(key), msg);
+}
+
+void configure_materials(const DeckView& root, Simulation& sim) {
+  for (const auto& [name, m] : root.entries("materials")) {
+    Material mat;
+    mat.name = name;
+    mat.density = m.real("density");
+    mat.youngs_modulus = m.real("youngs_modulus");
+    mat.poisson_ratio = m.real("poisson_ratio");
+    mat.restitution = m.real("restitution");
+    mat.friction = m.real("friction");
+    mat.normal_stiffness = m.real("normal_stiffness");
+    mat.tangential_stiffness = m.real("tangential_stiffness");
+    if (sim.model == ContactModel::HertzMindlin && !(mat.youngs_modulus > 0.0))
+      throw InputError(m.key_path("youngs_modulus"),
+                       "contact.model hertz_mindlin needs youngs_modulus > 0 [Pa]");
+    if (sim.model == ContactModel::Linear && !(mat.normal_stiffness > 0.0))
+      throw InputError(m.key_path("normal_stiffness"),
+                       "contact.model linear needs normal_stiffness > 0 [N/m]");
+    sim.materials.add(mat);
+  }
+  if (sim.materials.size() == 0) throw InputError("materials", "at least one material is required");
+  std::vector<PairOverride> overrides;
+  for (const DeckView& pair : root.sub("contact").items("pairs")) {
+    PairOverride o;
+    const auto names = pair.strings("materials");
+    for (int k = 0; k < 2; ++k) {
+      const int id = sim.materials.id(names[static_cast<std::size_t>(k)]);
+      if (id < 0) throw InputError(pair.key_path("materials"), "unknown material '" + names[static_cast<std::size_t>(k)] + "'");
+      (k == 0 ? o.material_a : o.material_b) = id;
+    }
+    if (pair.has("restitution")) o.restitution = pair.real("restitution");
+    if (pair.has("friction")) o.friction = pair.real("friction");
+    if (pair.has("normal_stiffness")) o.normal_stiffness = pair.real("normal_stiffness");
+    if (pair.has("tangential_stiffness")) o.tangential_stiffness = pair.real("tangential_stiffness");
+    overrides.push_back(o);
+  }
+  sim.pairs = PairTable(sim.materials, overrides);
+}
+
+void add_plane(Simulation& sim, std::string name, std::string path, int material, const Vec3& point,
+               const Vec3& normal, const Vec3& velocity) {
+  auto wall = std::make_unique<PlaneWall>(std::move(name), std::move(path), material, point, normal);
+  wall->set_draw_extent(sim.box.lo, sim.box.hi);
+  Kinematics k;
+  k.velocity = velocity;
+  wall->set_kinematics(k);
+  sim.surfaces.push_back(std::move(wall));
+}
+
+void configure_walls(const DeckView& root, Simulation& sim) {
+  int index = 0;
+  for (const DeckView& w : root.items("walls")) {
+    const std::string type = w.str("type");
+    const int mat = material_id(sim, w, "material");
+    if (type == "plane") {
+      const Vec3 n = w.vec3("normal");
+      if (!(n.norm() > 0.0)) throw InputError(w.key_path("normal"), "the normal must not be zero");
+      std::string name = w.str("name");
+      if (name.empty()) name = "wall" + std::to_string(index);
+      add_plane(sim, name, w.key_path(), mat, w.vec3("point"), n, w.vec3("velocity"));
+    } else if (type == "box") {
+      const Vec3 lo = w.vec3("lo"), hi = w.vec3("hi");
+      for (int d = 0; d < 3; ++d)
+        if (!(hi[d] > lo[d])) throw InputError(w.key_path("hi"), "must exceed lo in every component");
+      const auto open = w.strings("open");
+      static const std::vector<std::string> faces = {"x0", "x1", "y0", "y1", "z0", "z1"};
+      for (const auto& f : open)
+        if (std::find(faces.begin(), faces.end(), f) == faces.end()) {
+          std::string msg = "unknown face '" + f + "'; faces are x0 x1 y0 y1 z0 z1";
+          if (auto hint = schema::closest(f, faces)) msg += " (did you mean '" + *hint + "'?)";
+          throw InputError(w.key_path("open"), msg);
+        }
+      for (int d = 0; d < 3; ++d)
+        for (int side = 0; side < 2; ++side) {
+          const std::string face = faces[static_cast<std::size_t>(2 * d + side)];
+          if (std::find(open.begin(), open.end(), face) != open.end()) continue;
+          Vec3 point = side == 0 ? lo : hi;
+          Vec3 normal = Vec3::Zero();
+          normal[d] = side == 0 ? 1.0 : -1.0;
+          add_plane(sim, w.str("name") + "_" + face, w.key_path(), mat, point, normal, Vec3::Zero());
+        }
+    }
+    ++index;
+  }
+}
+
+void configure_tools(const DeckView& root, Simulation& sim) {
+  for (const DeckView& t : root.items("tools")) {
+    const int mat = material_id(sim, t, "material");
+    if (t.str("type") == "blade") {
+      auto blade = std::make_unique<BladeTool>(t.str("name"), t.key_path(), mat, t.vec3("edge"),
+                                               t.real("width"), t.real("height"), t.real("thickness"),
+                                               t.real("angle") * std::numbers::pi / 180.0);
+      Kinematics k;
+      k.velocity = t.vec3("velocity");
+      blade->set_kinematics(k);
+      sim.surfaces.push_back(std::move(blade));
+    }
+  }
+  // Surface names are series.csv column prefixes: they must be unique.
+  for (std::size_t a = 0; a < sim.surfaces.size(); ++a)
+    for (std::size_t b = a + 1; b < sim.surfaces.size(); ++b)
+      if (sim.surfaces[a]->name() == sim.surfaces[b]->name())
+        throw InputError(sim.surfaces[b]->key_path(),
+                         "name '" + sim.surfaces[b]->name() + "' is already used by " + sim.surfaces[a]->key_path());
+}
+
+}  // namespace
+
+void configure_simulation(const Deck& deck, const Comm& comm, Simulation& sim) {
+  const DeckView root = deck.root();
+  sim.comm = comm;
+  sim.name = root.str("name");
+  sim.gravity = root.vec3("gravity");
+
+  const DeckView dom = root.sub("domain");
+  sim.box.lo = dom.vec3("lo");
+  sim.box.hi = dom.vec3("hi");
+  const auto per = dom.bool3("periodic");
+  sim.box.periodic = {per[0], per[1], per[2]};
+  for (int d = 0; d < 3; ++d)
+    if (!(sim.box.hi[d] > sim.box.lo[d]))
+      throw InputError(dom.key_path("hi"), "must exceed domain.lo in every component (axis " +
+                                               std::to_string(d) + ": " + fmt(sim.box.hi[d]) +
+                                               " <= " + fmt(sim.box.lo[d]) + ")");
+
+  const DeckView contact = root.sub("contact");
+  sim.model = contact_model_from_name(contact.str("model"));
+  sim.history_stride = dispatch_contact_model(sim.model, [](auto law) { return decltype(law)::kHistorySize; });
+  sim.skin = contact.real("skin");
+
+  configure_materials(root, sim);
+  configure_walls(root, sim);
+  configure_tools(root, sim);
+  (void)material_id(sim, root.sub("particles"), "material");
+
+  const DeckView out = root.sub("output");
+  sim.output.series_interval = out.integer("series_interval");
+  sim.output.vtk_interval = out.integer("vtk_interval");
+  sim.output.checkpoint_interval = out.integer("checkpoint_interval");
+  sim.output.checkpoint_keep = static_cast<int>(out.integer("checkpoint_keep"));
+  sim.output.progress_seconds = out.real("progress_seconds");
+
+  const DeckView guards = root.sub("guards");
+  sim.guards.max_overlap = guards.real("max_overlap");
+  sim.guards.initial_overlap = guards.real("initial_overlap");
+  sim.guards.max_speed = guards.real("max_speed");
+
+  const DeckView par = root.sub("parallel");
+  sim.balance.block_bins = static_cast<int>(par.integer("block_bins"));
+  sim.balance.threshold = par.real("rebalance_threshold");
+  sim.balance.interval = par.integer("rebalance_interval");
+
+  const DeckView time = root.sub("time");
+  if (time.integer("steps") > 0 && time.real("duration") > 0.0)
+    throw InputError(time.key_path("steps"), "set time.steps or time.duration, not both");
+}
+
+void load_particles_from_file(const Deck& deck, Simulation& sim) {
+  const DeckView part = deck.root().sub("particles");
+  const std::filesystem::path file = part.path("file");
+  const std::string key = part.key_path("file");
+  if (file.empty() || part.str("file").empty())
+    throw InputError(key, "particles.source is 'file' but no file is given");
+  const int mat = sim.materials.id(part.str("material"));
+  const Vec3 v0 = part.vec3("velocity");
+  const auto ext = file.extension().string();
+  if (ext == ".h5" || ext == ".hdf5") {
+    if (!std::filesystem::exists(file)) throw InputError(key, "file not found: " + file.string());
+    HistoryRecords pairs, surfs;
+    pairs.stride = surfs.stride = sim.history_stride;
+    const CheckpointMeta meta = read_checkpoint(sim.comm, file, sim.particles, pairs, surfs);
+    auto& p = sim.particles;
+    for (std::size_t i = 0; i < p.n_owned(); ++i) {
+      p.material[i] = mat;
+      p.v[i] = v0;
+      p.omega[i].setZero();
+      p.f[i].setZero();
+      p.torque[i].setZero();
+      p.x_list_ref[i] = p.x[i];
+      p.flags[i] = kFlagNone;
+    }
+    sim.next_gid = meta.next_gid;
+    sim.n_global = meta.n_particles;
+  } else {
+    std::vector<SphereRecord> spheres;
+    std::string error;
+    if (sim.comm.root()) spheres = read_sphere_csv(file, key);
+    // Rank 0 validated the file; the others learn the count.
+    std::int64_t n = static_cast<std::int64_t>(spheres.size());
+    n = sim.comm.sum(n);
+    sim.n_global = n;
+    sim.next_gid = n;
+    if (sim.comm.root()) assign_spatial_ids(spheres, sim.box);
+    for (const auto& s : spheres) sim.particles.add_owned(s.gid, mat, s.radius, 1.0, s.x, v0);
+  }
+  derive_particle_masses(sim);
+  // Every particle must start inside the box (a periodic axis wraps it in).
+  std::int64_t outside = -1;
+  Vec3 where = Vec3::Zero();
+  for (std::size_t i = 0; i < sim.particles.n_owned(); ++i)
+    if (!sim.box.inside(sim.particles.x[i])) {
+      outside = sim.particles.gid[i];
+      where = sim.particles.x[i];
+      break;
+    }
+  const std::int64_t any = sim.comm.max(outside);
+  if (any >= 0) {
+    std::ostringstream msg;
+    msg << "particle " << any << " lies outside domain [" << sim.box.lo.transpose() << "] - ["
+        << sim.box.hi.transpose() << "]";
+    if (outside == any) msg << " at (" << where.transpose() << ")";
+    throw InputError(key, msg.str());
+  }
+  if (sim.n_global == 0) throw InputError(key, "no particles in " + file.string());
+}
+
+void derive_particle_masses(Simulation& sim) {
+  auto& p = sim.particles;
+  for (std::size_t i = 0; i < p.n_owned(); ++i) {
+    const double m = sphere_mass(sim.materials[p.material[i]].density, p.radius[i]);
+    p.mass[i] = m;
+    p.inv_mass[i] = 1.0 / m;
+    p.inv_inertia[i] = 1.0 / sphere_inertia(m, p.radius[i]);
+  }
+}
+
+void finalize_particle_dependent(const Deck& deck, Simulation& sim) {
+  const auto& p = sim.particles;
+  double r_max = 0.0, r_sum = 0.0;
+  for (std::size_t i = 0; i < p.n_owned(); ++i) {
+    r_max = std::max(r_max, p.radius[i]);
+    r_sum += p.radius[i];
+  }
+  sim.max_radius = sim.comm.max(r_max);
+  r_sum = sim.comm.sum(r_sum);
+  if (!(sim.skin > 0.0)) sim.skin = 0.1 * 2.0 * r_sum / static_cast<double>(sim.n_global);
+
+  // The critical time is the smallest over particles: each with its material, size and
+  // its stiffest partner (another particle or a surface).
+  std::vector<double> max_kn(static_cast<std::size_t>(sim.materials.size()), 0.0);
+  for (int a = 0; a < sim.materials.size(); ++a)
+    for (int b = 0; b < sim.materials.size(); ++b)
+      max_kn[static_cast<std::size_t>(a)] = std::max(max_kn[static_cast<std::size_t>(a)], sim.pairs(a, b).kn);
+  TimeStepChoice& ts = sim.time_step;
+  double default_fraction = 0.0, r_crit = 0.0;
+  dispatch_contact_model(sim.model, [&](auto law) {
+    using Law = decltype(law);
+    double t_min = INFINITY;
+    for (std::size_t i = 0; i < p.n_owned(); ++i) {
+      const int m = p.material[i];
+      const double t = Law::reference_time(sim.materials[m], p.radius[i], p.mass[i],
+                                           max_kn[static_cast<std::size_t>(m)]);
+      if (t < t_min) { t_min = t; r_crit = p.radius[i]; }
+    }
+    ts.reference_time = sim.comm.min(t_min);
+    r_crit = sim.comm.max(t_min == ts.reference_time ? r_crit : 0.0);
+    ts.reference_name = Law::kReferenceTimeName;
+    ts.max_fraction = Law::kMaxDtFraction;
+    default_fraction = Law::kDefaultDtFraction;
+  });
+  const DeckView time = deck.root().sub("time");
+  const double dt = time.real("dt");
+  const double fraction = time.real("dt_fraction");
+  if (dt > 0.0) {
+    ts.dt = dt;
+  } else {
+    ts.dt = (fraction > 0.0 ? fraction : default_fraction) * ts.reference_time;
+  }
+  ts.fraction = ts.dt / ts.reference_time;
+  if (ts.fraction > ts.max_fraction) {
+    const std::string what = "dt = " + fmt(ts.dt) + " s is " + fmt(ts.fraction) + " of the " +
+                             ts.reference_name + " (" + fmt(ts.reference_time) +
+                             " s, particle radius " + fmt(r_crit) +
+                             " m); the stable limit is " + fmt(ts.max_fraction);
+    if (!time.flag("allow_unstable_dt"))
+      throw InputError(time.key_path(dt > 0.0 ? "dt" : "dt_fraction"),
+                       what + " (set time.allow_unstable_dt: true to run anyway)");
+    ts.forced_unstable = true;
+    log::warn(what + ": running anyway because time.allow_unstable_dt is set");
+  }
+
+  if (!(sim.guards.max_speed > 0.0)) {
+    double v = 1.0;
+    for (const auto& s : sim.surfaces) v = std::max(v, s->kinematics().velocity.norm());
+    v = std::max(v, std::sqrt(2.0 * sim.gravity.norm() * sim.box.length().maxCoeff()));
+    sim.guards.max_speed = 20.0 * v;
+  }
+}
+
+void check_initial_overlaps(Simulation& sim) {
+  const auto& p = sim.particles;
+  struct Worst {
+    double ratio = 0.0;
+    std::int64_t gid = -1;
+    int surface = -1;
+  } worst;
+  for (std::size_t s = 0; s < sim.surfaces.size(); ++s) {
+    Vec3 n, pt;
+    for (std::size_t i = 0; i < p.n_owned(); ++i) {
+      const double d = sim.surfaces[s]->signed_distance(p.x[i], n, pt);
+      const double ratio = (p.radius[i] - d) / p.radius[i];
+      if (ratio > worst.ratio) worst = {ratio, p.gid[i], static_cast<int>(s)};
+    }
+  }
+  const double global = sim.comm.max(worst.ratio);
+  if (global <= sim.guards.initial_overlap) return;
+  // The rank holding the worst case names it; everyone throws the same error.
+  std::int64_t gid = worst.ratio == global ? worst.gid : -1;
+  std::int64_t surf = worst.ratio == global ? worst.surface : -1;
+  gid = sim.comm.max(gid);
+  surf = sim.comm.max(surf);
+  const Surface& s = *sim.surfaces[static_cast<std::size_t>(surf)];
+  throw InputError(s.key_path(), "'" + s.name() + "' overlaps particle " + std::to_string(gid) +
+                                     " by " + fmt(global) +
+                                     " of its radius at the start; the limit is "
+                                     "guards.initial_overlap = " + fmt(sim.guards.initial_overlap));
+}
+
+std::int64_t requested_steps(const Deck& deck, double dt) {
+  const DeckView time = deck.root().sub("time");
+  if (time.integer("steps") > 0) return time.integer("steps");
+  const double duration = time.real("duration");
+  if (duration > 0.0) return static_cast<std::int64_t>(std::ceil(duration / dt - 1e-9));
+  return 0;
+}
+
+}  // namespace kerf
