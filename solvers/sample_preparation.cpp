@@ -19,6 +19,8 @@ namespace kerf {
 namespace {
 
 GenerateSpec read_spec(const DeckView& gen, const Box& box) {
+  for (const char* key : {"region_lo", "region_hi", "radius_min", "radius_max"})
+    if (!gen.has(key)) throw InputError(gen.key_path(key), "required when particles.source is generate");
   GenerateSpec spec;
   spec.lo = gen.vec3("region_lo");
   spec.hi = gen.vec3("region_hi");
@@ -96,14 +98,18 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   sim.max_radius = spec.radius_max;
   if (!(deck.root().sub("contact").real("skin") > 0.0)) sim.skin = 0.1 * (spec.radius_min + spec.radius_max);
 
-  // Growth: closed region, no friction, no gravity, strong drag.
+  // Growth: the region closed by temporary walls (not across periodic axes), no
+  // friction, no gravity, strong drag. Settling keeps those walls but the top.
   const std::size_t n_deck_surfaces = sim.surfaces.size();
-  for (int d = 0; d < 3; ++d)
+  for (int d = 0; d < 3; ++d) {
+    if (sim.box.periodic[static_cast<std::size_t>(d)]) continue;
     for (int side = 0; side < 2; ++side) {
       Vec3 point = side == 0 ? spec.lo : spec.hi, normal = Vec3::Zero();
       normal[d] = side == 0 ? 1.0 : -1.0;
-      sim.surfaces.push_back(std::make_unique<PlaneWall>("prepare_lid", "particles.generate", mat, point, normal));
+      sim.surfaces.push_back(std::make_unique<PlaneWall>(std::string("prepare_") + "xyz"[d] + "01"[side],
+                                                         "particles.generate", mat, point, normal));
     }
+  }
   const PairTable deck_pairs = sim.pairs;
   const double growth_friction = gen.real("growth_friction");
   {
@@ -134,8 +140,11 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   }
   run_steps(engine, 20 * steps_per_stage);
 
-  // Settling: deck walls only, deck friction, gravity, light drag.
-  sim.surfaces.resize(n_deck_surfaces);
+  // Settling: open the lid, deck friction, gravity, light drag.
+  sim.surfaces.erase(std::remove_if(sim.surfaces.begin() + static_cast<std::ptrdiff_t>(n_deck_surfaces),
+                                    sim.surfaces.end(),
+                                    [](const auto& s) { return s->name() == "prepare_z1"; }),
+                     sim.surfaces.end());
   sim.surface_lists.clear();
   sim.pairs = deck_pairs;
   sim.gravity = gravity;
@@ -155,6 +164,7 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   }
   p.clear_ghosts();
   sim.pair_list.clear();
+  sim.surfaces.resize(n_deck_surfaces);
   sim.surface_lists.clear();
   sim.step = 0;
   sim.time = 0.0;

@@ -824,6 +824,10 @@ std::string DeckView::str(const std::string& key) const {
   return v.Scalar();
 }
 
+std::string DeckView::str_or(const std::string& key, const std::string& fallback) const {
+  return has(key) ? str(key) : fallback;
+}
+
 fs::path DeckView::path(const std::string& key) const {
   YAML::Node v = need(node_, path_, key);
   if (!v.IsScalar() || v.Scalar().empty()) mismatch(key_path(key), "a file path", v);

@@ -7,7 +7,7 @@ namespace kerf {
 namespace {
 inline void kick(ParticleStore& p, std::size_t i, double half_dt, const Vec3& g) {
   p.v[i] += half_dt * (p.f[i] * p.inv_mass[i] + g);
-  p.omega[i] += (half_dt * p.inv_inertia[i]) * p.torque[i];
+  if (!(p.flags[i] & kFlagNoRotate)) p.omega[i] += (half_dt * p.inv_inertia[i]) * p.torque[i];
 }
 }  // namespace
 

@@ -92,7 +92,7 @@ void configure_walls(const DeckView& root, Simulation& sim) {
     if (type == "plane") {
       const Vec3 n = w.vec3("normal");
       if (!(n.norm() > 0.0)) throw InputError(w.key_path("normal"), "the normal must not be zero");
-      std::string name = w.str("name");
+      std::string name = w.str_or("name", "");
       if (name.empty()) name = "wall" + std::to_string(index);
       add_plane(sim, name, w.key_path(), mat, w.vec3("point"), n, w.vec3("velocity"));
     } else if (type == "box") {
@@ -147,7 +147,7 @@ void configure_tools(const DeckView& root, Simulation& sim) {
 void configure_simulation(const Deck& deck, const Comm& comm, Simulation& sim) {
   const DeckView root = deck.root();
   sim.comm = comm;
-  sim.name = root.str("name");
+  sim.name = root.str_or("name", "");
   sim.gravity = root.vec3("gravity");
 
   const DeckView dom = root.sub("domain");
@@ -195,10 +195,9 @@ void configure_simulation(const Deck& deck, const Comm& comm, Simulation& sim) {
 
 void load_particles_from_file(const Deck& deck, Simulation& sim) {
   const DeckView part = deck.root().sub("particles");
-  const std::filesystem::path file = part.path("file");
   const std::string key = part.key_path("file");
-  if (file.empty() || part.str("file").empty())
-    throw InputError(key, "particles.source is 'file' but no file is given");
+  if (!part.has("file")) throw InputError(key, "particles.source is 'file' but no file is given");
+  const std::filesystem::path file = part.path("file");
   const int mat = sim.materials.id(part.str("material"));
   const Vec3 v0 = part.vec3("velocity");
   const auto ext = file.extension().string();
@@ -229,7 +228,7 @@ void load_particles_from_file(const Deck& deck, Simulation& sim) {
     sim.n_global = n;
     sim.next_gid = n;
     if (sim.comm.root()) assign_spatial_ids(spheres, sim.box);
-    for (const auto& s : spheres) sim.particles.add_owned(s.gid, mat, s.radius, 1.0, s.x, v0);
+    for (const auto& s : spheres) sim.particles.add_owned(s.gid, mat, s.radius, 1.0, s.x, s.has_velocity ? s.v : v0);
   }
   derive_particle_masses(sim);
   // Every particle must start inside the box (a periodic axis wraps it in).

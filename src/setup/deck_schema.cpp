@@ -83,19 +83,20 @@ void declare_particles(Section& root) {
   p.required = true;
   p.param("source", Type::Choice).choices_({"file", "generate"}).default_("file")
       .doc_("where the particles come from");
-  p.param("file", Type::Path).default_("")
+  p.param("file", Type::Path)
       .doc_("CSV with header x,y,z,radius (one sphere per line) or a kerf HDF5 bed/checkpoint");
   p.param("material", Type::String).required_().doc_("material name of the particles");
   p.param("velocity", Type::Vec3).unit_("m/s").default_("[0, 0, 0]").doc_("initial velocity");
+  // Required when source is generate: checked by the sample preparation, not here.
   Section& g = p.record("generate", "Sample preparation (source: generate).");
   g.param("method", Type::Choice).choices_({"growth", "pour"}).default_("growth")
       .doc_("growth: place the particle count of the target porosity at random and grow "
             "their radii to size, then settle; pour: random insertion at the given "
             "porosity in the region, then settle under gravity");
-  g.param("region_lo", Type::Vec3).unit_("m").required_().doc_("lower corner of the bed");
-  g.param("region_hi", Type::Vec3).unit_("m").required_().doc_("upper corner of the bed");
-  g.param("radius_min", Type::Real).unit_("m").required_().positive().doc_("smallest radius");
-  g.param("radius_max", Type::Real).unit_("m").required_().positive()
+  g.param("region_lo", Type::Vec3).unit_("m").doc_("lower corner of the bed (required)");
+  g.param("region_hi", Type::Vec3).unit_("m").doc_("upper corner of the bed (required)");
+  g.param("radius_min", Type::Real).unit_("m").positive().doc_("smallest radius (required)");
+  g.param("radius_max", Type::Real).unit_("m").positive()
       .doc_("largest radius (>= radius_min); radii are uniform in between");
   g.param("porosity", Type::Real).unit_("-").default_("0.4").min_(0.0, true).max_(1.0, true)
       .doc_("target porosity of the region (sets the particle count)");
@@ -112,7 +113,7 @@ void declare_particles(Section& root) {
 void declare_walls(Section& root) {
   Section& w = root.variant_list("walls", "type", "Fixed or moving rigid walls.");
   Section& plane = w.variant("plane", "an infinite plane acting on the side its normal points to");
-  plane.param("name", Type::String).default_("").doc_("name in series.csv (default wall<N>)");
+  plane.param("name", Type::String).doc_("name in series.csv (default wall<N>)");
   plane.param("point", Type::Vec3).unit_("m").required_().doc_("a point on the plane");
   plane.param("normal", Type::Vec3).unit_("-").required_().doc_("normal towards the particles");
   plane.param("material", Type::String).required_().doc_("material name");
@@ -177,7 +178,7 @@ void declare_parallel(Section& root) {
 Section build() {
   Section root;
   root.doc = "A kerf run deck (YAML, SI units).";
-  root.param("name", Type::String).default_("").doc_("case name (default: the deck file name)");
+  root.param("name", Type::String).doc_("case name (default: the deck file name)");
   root.param("gravity", Type::Vec3).unit_("m/s^2").default_("[0, 0, -9.81]").doc_("gravity");
   declare_domain(root);
   declare_time(root);

@@ -51,6 +51,14 @@ std::vector<SphereRecord> read_sphere_csv(const std::filesystem::path& file, con
       throw InputError(key_path, "'" + file.string() + "' line 1: the header needs columns x, y, z, radius (got '" + line + "')");
     col[k] = static_cast<int>(it - header.begin());
   }
+  int vcol[3] = {-1, -1, -1};
+  const char* vnames[3] = {"vx", "vy", "vz"};
+  for (int k = 0; k < 3; ++k) {
+    const auto it = std::find(header.begin(), header.end(), vnames[k]);
+    vcol[k] = it == header.end() ? -1 : static_cast<int>(it - header.begin());
+  }
+  if ((vcol[0] < 0) != (vcol[1] < 0) || (vcol[0] < 0) != (vcol[2] < 0))
+    throw InputError(key_path, "'" + file.string() + "' line 1: give all of vx, vy, vz or none");
   std::vector<SphereRecord> out;
   std::size_t line_no = 1;
   while (std::getline(in, line)) {
@@ -69,7 +77,19 @@ std::vector<SphereRecord> read_sphere_csv(const std::filesystem::path& file, con
     if (!(v[3] > 0.0))
       throw InputError(key_path, "'" + file.string() + "' line " + std::to_string(line_no) +
                                      ": radius " + cells[static_cast<std::size_t>(col[3])] + " must be > 0 [m]");
-    out.push_back({Vec3(v[0], v[1], v[2]), v[3], -1});
+    SphereRecord rec{Vec3(v[0], v[1], v[2]), v[3], -1, Vec3::Zero(), false};
+    if (vcol[0] >= 0) {
+      for (int k = 0; k < 3; ++k) {
+        const auto c = static_cast<std::size_t>(vcol[k]);
+        const std::string& txt = c < cells.size() ? cells[c] : std::string();
+        const auto res = std::from_chars(txt.data(), txt.data() + txt.size(), rec.v[k]);
+        if (txt.empty() || res.ec != std::errc() || res.ptr != txt.data() + txt.size())
+          throw InputError(key_path, "'" + file.string() + "' line " + std::to_string(line_no) +
+                                         ": column " + vnames[k] + " is not a number ('" + txt + "')");
+      }
+      rec.has_velocity = true;
+    }
+    out.push_back(rec);
   }
   return out;
 }

@@ -56,6 +56,8 @@ class DeckView {
   std::int64_t integer(const std::string& key) const;
   double real(const std::string& key) const;
   std::string str(const std::string& key) const;  ///< String and Choice
+  /// An optional string key (one declared without default): its value or `fallback`.
+  std::string str_or(const std::string& key, const std::string& fallback) const;
   std::filesystem::path path(const std::string& key) const;  ///< absolute
   Vec3 vec3(const std::string& key) const;
   std::array<bool, 3> bool3(const std::string& key) const;

@@ -32,7 +32,8 @@ struct FieldInfo {
 /// Bits of ParticleStore::flags.
 enum ParticleFlag : std::uint8_t {
   kFlagNone = 0,
-  kFlagFixed = 1u << 0,  ///< not integrated (held in place)
+  kFlagFixed = 1u << 0,     ///< not integrated (held in place)
+  kFlagNoRotate = 1u << 1,  ///< translates but never spins (a sliding block)
 };
 
 class ParticleStore {

@@ -13,10 +13,12 @@ struct SphereRecord {
   Vec3 x = Vec3::Zero();
   double radius = 0.0;
   std::int64_t gid = -1;
+  Vec3 v = Vec3::Zero();
+  bool has_velocity = false;
 };
 
 /// CSV with a header naming at least x, y, z and radius (any order, extra columns
-/// ignored). InputError (at `key_path`) for a missing file, a bad header, a line that is
+/// ignored); optional vx, vy, vz give initial velocities. InputError (at `key_path`) for a missing file, a bad header, a line that is
 /// not numeric, or a radius <= 0, naming the line.
 std::vector<SphereRecord> read_sphere_csv(const std::filesystem::path& file, const std::string& key_path);
 

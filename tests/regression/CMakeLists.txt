@@ -1,0 +1,1 @@
+# Regression cases run the kerf program on small decks.
