@@ -1,5 +1,6 @@
 #pragma once
 // The subcommands of the kerf program. Each returns the process exit code.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@ struct RunOptions {
   std::string out;                     ///< output folder
   std::string restart;                 ///< "", "auto" or a checkpoint file
   bool quiet = false;
+  std::int64_t warmup = 0;  ///< steps left out of the reported throughput
 };
 
 struct PrepareOptions {

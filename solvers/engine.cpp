@@ -285,7 +285,8 @@ void Engine::rebuild(bool due) {
     s.pair_records.clear();
     s.surface_records.clear();
   }
-  ++s.rebuilds;
+  // A list-only rebuild (on resume) changes nothing a run without it would see.
+  if (due) ++s.rebuilds;
 }
 
 void Engine::compute_forces() {

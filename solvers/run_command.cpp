@@ -108,7 +108,7 @@ void report_start(const Simulation& sim, Engine& engine, bool resumed) {
 }
 
 nlohmann::json run_json(const Deck& deck, const Simulation& sim, const Engine& engine, double wall,
-                        double pss, bool resumed, const std::filesystem::path& restart_from) {
+                        double timed, double pss, bool resumed, const std::filesystem::path& restart_from) {
   nlohmann::json j;
   j["kerf_version"] = version();
   j["git"] = git_describe();
@@ -131,6 +131,7 @@ nlohmann::json run_json(const Deck& deck, const Simulation& sim, const Engine& e
               {"rebuilds", sim.rebuilds},
               {"repartitions", engine.repartitions()},
               {"wall_seconds", wall},
+              {"timed_seconds", timed},
               {"particle_steps_per_second", pss},
               {"peak_rss_bytes_rank0", peak_rss_bytes()}};
   nlohmann::json phases;
@@ -140,12 +141,15 @@ nlohmann::json run_json(const Deck& deck, const Simulation& sim, const Engine& e
   return j;
 }
 
-/// Mean tool forces over the second half of the series rows (the steady part of a cut).
+/// Mean tool forces over the second half of the run (the steady part of a cut).
 void print_tool_means(const Simulation& sim, const RunOutput& output) {
   const auto& rows = output.rows();
   const auto& cols = output.columns();
   if (rows.size() < 2) return;
-  const std::size_t from = rows.size() / 2;
+  // Rows hold means over the steps since the previous row: take those past half way.
+  const double half = 0.5 * (rows.front()[0] + rows.back()[0]);
+  std::size_t from = 0;
+  while (from + 1 < rows.size() && rows[from][0] <= half) ++from;
   for (const auto& surf : sim.surfaces) {
     if (!surf->is_tool()) continue;
     double mean[3] = {0, 0, 0};
@@ -181,6 +185,7 @@ int run_command(const RunOptions& opts) {
     sim.list_time = meta.list_time;
     sim.next_gid = meta.next_gid;
     sim.removed = meta.removed;
+    sim.rebuilds = meta.rebuilds;
     sim.n_global = meta.n_particles;
     finalize_particle_dependent(deck, sim);
     if (sim.dt() != meta.dt) {
@@ -210,7 +215,9 @@ int run_command(const RunOptions& opts) {
 
   const auto t0 = std::chrono::steady_clock::now();
   auto last_progress = t0;
+  auto t_timed = t0;
   const std::int64_t first = sim.step;
+  const std::int64_t timed_from = std::min(sim.steps_to_run, first + opts.warmup);
   try {
     while (sim.step < sim.steps_to_run) {
       bool want = false;
@@ -223,6 +230,7 @@ int run_command(const RunOptions& opts) {
       }
       const StepFlags flags = engine.step(want);
       output.after_step(flags.progress);
+      if (sim.step == timed_from) t_timed = std::chrono::steady_clock::now();
     }
   } catch (const GuardError&) {
     // Keep the last good checkpoint untouched; write the failed state beside it.
@@ -235,14 +243,18 @@ int run_command(const RunOptions& opts) {
     }
     throw;
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto t_end = std::chrono::steady_clock::now();
+  const double wall = std::chrono::duration<double>(t_end - t0).count();
+  const double timed = std::chrono::duration<double>(t_end - t_timed).count();
   output.write_final();
-  const double pss = wall > 0.0 ? static_cast<double>(sim.n_global) * static_cast<double>(sim.step - first) / wall : 0.0;
+  const double pss =
+      timed > 0.0 ? static_cast<double>(sim.n_global) * static_cast<double>(sim.step - timed_from) / timed : 0.0;
   if (comm.root()) {
-    write_json_file(out / "run.json", run_json(deck, sim, engine, wall, pss, resumed, restart));
-    std::printf("done: %lld steps in %.2f s wall, %.4g particle-steps/s, %lld rebuilds, %lld particles\n",
-                static_cast<long long>(sim.step - first), wall, pss, static_cast<long long>(sim.rebuilds),
-                static_cast<long long>(sim.n_global));
+    write_json_file(out / "run.json", run_json(deck, sim, engine, wall, timed, pss, resumed, restart));
+    std::printf("done: %lld steps in %.2f s wall (%lld timed in %.2f s), %.4g particle-steps/s, %lld rebuilds, "
+                "%lld particles\n",
+                static_cast<long long>(sim.step - first), wall, static_cast<long long>(sim.step - timed_from), timed,
+                pss, static_cast<long long>(sim.rebuilds), static_cast<long long>(sim.n_global));
     print_tool_means(sim, output);
     std::fflush(stdout);
   }

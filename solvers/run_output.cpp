@@ -107,6 +107,7 @@ void RunOutput::write_checkpoint_now(const std::filesystem::path& file) {
   meta.list_time = sim_.list_time;
   meta.next_gid = sim_.next_gid;
   meta.removed = sim_.removed;
+  meta.rebuilds = sim_.rebuilds;
   meta.deck_yaml = deck_yaml_;
   meta.version = version();
   if (sim_.comm.root()) std::filesystem::create_directories(file.parent_path());

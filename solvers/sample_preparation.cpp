@@ -195,11 +195,7 @@ void save_bed(Simulation& sim, const std::filesystem::path& file, const std::str
 std::string bed_settings(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) return {};
   try {
-    Comm self(MPI_COMM_SELF);
-    ParticleStore scratch;
-    HistoryRecords a, b;
-    a.stride = b.stride = 3;
-    return read_checkpoint(self, file, scratch, a, b).deck_yaml;
+    return read_checkpoint_meta(Comm(MPI_COMM_SELF), file).deck_yaml;
   } catch (const Error&) {
     return {};
   }

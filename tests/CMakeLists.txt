@@ -62,3 +62,8 @@ add_subdirectory(unit)
 add_subdirectory(verification)
 add_subdirectory(mpi)
 add_subdirectory(regression)
+
+add_executable(compare_states support/compare_states.cpp)
+target_link_libraries(compare_states PRIVATE kerf_io)
+kerf_set_flags(compare_states)
+set_target_properties(compare_states PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

@@ -36,9 +36,12 @@ def main():
     if f"{t}_fx" not in s:
         sys.exit(f"no tool '{t}' in series.csv (columns: {', '.join(s)})")
     travel = [1e3 * x for x in s[f"{t}_dx"]]
-    n = len(travel)
-    half = n // 2
-    mean = {c: sum(s[f"{t}_{c}"][half:]) / max(1, n - half) for c in ("fx", "fy", "fz")}
+    # Each row is the mean over the steps since the previous row: average the rows of
+    # the second half of the run.
+    steps = s["step"]
+    mid = 0.5 * (steps[0] + steps[-1])
+    late = [i for i, st in enumerate(steps) if st > mid]
+    mean = {c: sum(s[f"{t}_{c}"][i] for i in late) / len(late) for c in ("fx", "fy", "fz")}
 
     fig, ax = plt.subplots(figsize=(7, 4))
     ax.plot(travel, s[f"{t}_fx"], label="F_x (horizontal)")

@@ -348,7 +348,7 @@ std::string read_string_attribute(const H5File& f, const char* name) {
 /// HDF5 needs identical attribute values on every rank, so rank 0's meta is the one written
 /// (the deck text, for one, may only have been read there).
 void broadcast_meta(const Comm& comm, CheckpointMeta& meta) {
-  std::vector<std::int64_t> ints{meta.step, meta.next_gid, meta.removed};
+  std::vector<std::int64_t> ints{meta.step, meta.next_gid, meta.removed, meta.rebuilds};
   std::vector<double> reals{meta.time, meta.dt, meta.list_time};
   std::vector<char> deck(meta.deck_yaml.begin(), meta.deck_yaml.end());
   std::vector<char> version(meta.version.begin(), meta.version.end());
@@ -359,6 +359,7 @@ void broadcast_meta(const Comm& comm, CheckpointMeta& meta) {
   meta.step = ints[0];
   meta.next_gid = ints[1];
   meta.removed = ints[2];
+  meta.rebuilds = ints[3];
   meta.time = reals[0];
   meta.dt = reals[1];
   meta.list_time = reals[2];
@@ -375,6 +376,7 @@ void write_meta(const H5File& f, const CheckpointMeta& meta, int pair_stride, in
   write_attribute(f, "list_time", meta.list_time);
   write_attribute(f, "next_gid", meta.next_gid);
   write_attribute(f, "removed", meta.removed);
+  write_attribute(f, "rebuilds", meta.rebuilds);
   write_attribute(f, "n_particles", meta.n_particles);
   write_attribute(f, "ranks", std::int32_t{meta.ranks});
   write_attribute(f, "deck_yaml", meta.deck_yaml);
@@ -397,6 +399,7 @@ CheckpointMeta read_meta(const H5File& f) {
   meta.list_time = read_attribute<double>(f, "list_time");
   meta.next_gid = read_attribute<std::int64_t>(f, "next_gid");
   meta.removed = read_attribute<std::int64_t>(f, "removed");
+  meta.rebuilds = read_attribute<std::int64_t>(f, "rebuilds");
   meta.n_particles = read_attribute<std::int64_t>(f, "n_particles");
   meta.ranks = read_attribute<std::int32_t>(f, "ranks");
   meta.deck_yaml = read_string_attribute(f, "deck_yaml");
@@ -580,6 +583,11 @@ void write_checkpoint(const Comm& comm, const fs::path& file, CheckpointMeta met
   if (comm.root()) fs::rename(tmp, file, ec);
   throw_if_failed_on_root(comm, ec,
                           "checkpoint " + file.string() + ": cannot rename from " + tmp.string());
+}
+
+CheckpointMeta read_checkpoint_meta(const Comm& comm, const fs::path& file) {
+  const H5File f = open_file(comm, file);
+  return read_meta(f);
 }
 
 CheckpointMeta read_checkpoint(const Comm& comm, const fs::path& file, ParticleStore& particles,

@@ -1,3 +1,8 @@
+set(SUPPORT ${PROJECT_SOURCE_DIR}/tests/support)
+set(DECKS ${CMAKE_CURRENT_SOURCE_DIR}/decks)
+set(WORK ${CMAKE_BINARY_DIR}/tests/mpi_runs)
+set(COMPARE $<TARGET_FILE:compare_states>)
+
 add_executable(test_checkpoint_mpi test_checkpoint_mpi.cpp)   # has its own main()
 target_link_libraries(test_checkpoint_mpi PRIVATE kerf_io VTK::IOParallelXML GTest::gtest)
 kerf_set_flags(test_checkpoint_mpi)
@@ -11,3 +16,32 @@ kerf_mpi_test(checkpoint_restart_write_np3 NP 3 COMMAND $<TARGET_FILE:test_check
 kerf_mpi_test(checkpoint_restart_read_np2 NP 2 COMMAND $<TARGET_FILE:test_checkpoint_mpi>
   --gtest_filter=CheckpointOtherRankCount.ReadWrittenByAnotherRun
   --read-from ${CMAKE_BINARY_DIR}/tests/ckpt_xrank FIXTURES_REQUIRED ckpt_xrank)
+
+# Decomposition invariance: the same DEM run on 1, 2, 3, 4 ranks, bit-identical after
+# 2000 steps of particles crossing rank and periodic boundaries (and ids conserved).
+add_test(NAME decomposition_np1
+  COMMAND ${SUPPORT}/run_compare.sh 1 ${WORK}/det_np1 - $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/gas_cut.yaml)
+set_tests_properties(decomposition_np1 PROPERTIES LABELS mpi FIXTURES_SETUP det ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+foreach(np 2 3 4)
+  add_test(NAME decomposition_np${np}
+    COMMAND ${SUPPORT}/run_compare.sh ${np} ${WORK}/det_np${np} ${WORK}/det_np1/checkpoint/ckpt_000000002000.h5
+            $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/gas_cut.yaml)
+  set_tests_properties(decomposition_np${np} PROPERTIES LABELS mpi FIXTURES_REQUIRED det PROCESSORS 2
+    ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+endforeach()
+
+# Restart: an uninterrupted 2-rank run with checkpoints every 1000 steps and VTK output;
+# restarts from step 1000 on 2 ranks (same count) and on 3 and 1 (N -> M) must give the
+# same bits, the same series.csv and the same .pvd files.
+add_test(NAME restart_reference_np2
+  COMMAND ${SUPPORT}/run_compare.sh 2 ${WORK}/restart_full - $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/gas_cut.yaml
+          --set output.vtk_interval=250)
+set_tests_properties(restart_reference_np2 PROPERTIES LABELS mpi FIXTURES_SETUP restart PROCESSORS 2
+  ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+foreach(np 2 3 1)
+  add_test(NAME restart_from_np2_on_np${np}
+    COMMAND ${SUPPORT}/restart_check.sh ${np} ${WORK}/restart_full ${WORK}/restart_np${np} 1000
+            $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/gas_cut.yaml --set output.vtk_interval=250)
+  set_tests_properties(restart_from_np2_on_np${np} PROPERTIES LABELS mpi FIXTURES_REQUIRED restart PROCESSORS 2
+    ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+endforeach()

@@ -22,6 +22,7 @@ struct CheckpointMeta {
   double list_time = 0.0;   ///< time of the last list build (tool poses of the lists)
   std::int64_t next_gid = 0;
   std::int64_t removed = 0;  ///< particles that left the domain so far
+  std::int64_t rebuilds = 0; ///< list rebuilds so far (a series.csv column)
   std::int64_t n_particles = 0;  ///< global count (filled by write/read)
   int ranks = 1;                 ///< rank count that wrote it (filled by write)
   std::string deck_yaml;     ///< the resolved deck, for reference
@@ -40,6 +41,9 @@ void write_checkpoint(const Comm& comm, const std::filesystem::path& file, Check
 CheckpointMeta read_checkpoint(const Comm& comm, const std::filesystem::path& file,
                                ParticleStore& particles, HistoryRecords& pair_history,
                                HistoryRecords& surface_history);
+
+/// Collective over `comm`. Only the attributes (step, time, deck, ...), no particles.
+CheckpointMeta read_checkpoint_meta(const Comm& comm, const std::filesystem::path& file);
 
 /// Checkpoints in `dir` are named ckpt_<step, 12 digits>.h5.
 std::filesystem::path checkpoint_path(const std::filesystem::path& dir, std::int64_t step);
