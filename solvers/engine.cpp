@@ -57,13 +57,17 @@ std::string vec_text(const double* a) {
   return s.str();
 }
 
+// Before any cost is measured a particle weighs this much against the unit cost METIS
+// gives every block (scanning its empty bins), so an empty region does not pull work.
+constexpr std::int64_t kStartParticleWeight = 32;
+
 }  // namespace
 
 void Engine::start() {
   sim_.decomp = Decomposition(sim_.comm, sim_.box, 2.0 * sim_.max_radius + sim_.skin, sim_.balance.block_bins);
   for (auto& s : sim_.surfaces) s->set_time(sim_.time);
   sim_.list_time = sim_.time;
-  sim_.decomp.repartition(sim_.decomp.block_weights(sim_.particles, 1, {}));
+  sim_.decomp.repartition(sim_.decomp.block_weights(sim_.particles, kStartParticleWeight, {}));
   sim_.pair_records.stride = sim_.surface_records.stride = sim_.history_stride;
   sim_.pair_list.stride = sim_.history_stride;
   rebuild(true);
@@ -75,7 +79,7 @@ void Engine::start() {
 void Engine::resume() {
   sim_.decomp = Decomposition(sim_.comm, sim_.box, 2.0 * sim_.max_radius + sim_.skin, sim_.balance.block_bins);
   for (auto& s : sim_.surfaces) s->set_time(sim_.time);
-  sim_.decomp.repartition(sim_.decomp.block_weights(sim_.particles, 1, {}));
+  sim_.decomp.repartition(sim_.decomp.block_weights(sim_.particles, kStartParticleWeight, {}));
   sim_.pair_list.stride = sim_.history_stride;
   // The lists are a function of x_list_ref and list_time, both restored: the same
   // lists as the uninterrupted run, without touching positions.

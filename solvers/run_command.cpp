@@ -249,8 +249,20 @@ int run_command(const RunOptions& opts) {
   output.write_final();
   const double pss =
       timed > 0.0 ? static_cast<double>(sim.n_global) * static_cast<double>(sim.step - timed_from) / timed : 0.0;
+  // Balance and memory over all ranks (collective, so before the root-only part).
+  const auto owned = static_cast<std::int64_t>(sim.particles.n_owned());
+  const double mean_owned = static_cast<double>(comm.sum(owned)) / comm.size();
+  const double count_imbalance = mean_owned > 0.0 ? static_cast<double>(comm.max(owned)) / mean_owned : 1.0;
+  const auto rss = static_cast<std::int64_t>(peak_rss_bytes());
+  const std::int64_t rss_sum = comm.sum(rss), rss_max = comm.max(rss);
   if (comm.root()) {
-    write_json_file(out / "run.json", run_json(deck, sim, engine, wall, timed, pss, resumed, restart));
+    auto info = run_json(deck, sim, engine, wall, timed, pss, resumed, restart);
+    info["run"]["particle_count_imbalance"] = count_imbalance;
+    info["run"]["peak_rss_bytes_max_rank"] = rss_max;
+    info["run"]["peak_rss_bytes_all_ranks"] = rss_sum;
+    info["run"]["bytes_per_particle"] =
+        sim.n_global > 0 ? static_cast<double>(rss_sum) / static_cast<double>(sim.n_global) : 0.0;
+    write_json_file(out / "run.json", info);
     std::printf("done: %lld steps in %.2f s wall (%lld timed in %.2f s), %.4g particle-steps/s, %lld rebuilds, "
                 "%lld particles\n",
                 static_cast<long long>(sim.step - first), wall, static_cast<long long>(sim.step - timed_from), timed,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <sstream>
 
@@ -46,8 +47,29 @@ void set_scale(Simulation& sim, double scale_now, double scale_new) {
   derive_particle_masses(sim);
 }
 
-void run_steps(Engine& engine, std::int64_t n) {
-  for (std::int64_t k = 0; k < n; ++k) engine.step();
+/// Runs n steps with a progress line (phase, step, kinetic energy, top speed) about
+/// every 5 s on rank 0.
+void run_steps(Engine& engine, Simulation& sim, std::int64_t n, const char* phase) {
+  auto last = std::chrono::steady_clock::now();
+  for (std::int64_t k = 0; k < n; ++k) {
+    bool want = false;
+    if (sim.comm.root() && std::chrono::steady_clock::now() - last > std::chrono::seconds(5)) {
+      want = true;
+      last = std::chrono::steady_clock::now();
+    }
+    if (!engine.step(want).progress) continue;
+    double ke = 0.0, v2 = 0.0;
+    for (std::size_t i = 0; i < sim.particles.n_owned(); ++i) {
+      ke += 0.5 * sim.particles.mass[i] * sim.particles.v[i].squaredNorm();
+      v2 = std::max(v2, sim.particles.v[i].squaredNorm());
+    }
+    ke = sim.comm.sum(ke);
+    v2 = sim.comm.max(v2);
+    char line[160];
+    std::snprintf(line, sizeof line, "prepare: %s, step %lld, KE %.3e J, top speed %.3g m/s", phase,
+                  static_cast<long long>(sim.step), ke, std::sqrt(v2));
+    log::info(line);
+  }
 }
 
 double interior_porosity(const Simulation& sim, const GenerateSpec& spec) {
@@ -78,45 +100,58 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   const DeckView gen = part.sub("generate");
   const GenerateSpec spec = read_spec(gen, sim.box);
   const int mat = sim.materials.id(part.str("material"));
-  const double porosity_target = spec.porosity;
 
-  // Start at a size where random placement without overlap is easy (5% solid).
-  const double scale0 = std::min(0.9, std::cbrt(0.05 / (1.0 - porosity_target)));
+  // The target porosity sets the particle count. They grow to size in a region taller
+  // than the bed, at a solid fraction far from jamming, so growth never locks up.
+  constexpr double kGrowthSolidFraction = 0.45;
+  const double solid = 1.0 - spec.porosity;
+  GenerateSpec growth = spec;
+  if (solid > kGrowthSolidFraction) {
+    const double height = (spec.hi.z() - spec.lo.z()) * solid / kGrowthSolidFraction;
+    growth.hi.z() = std::min(sim.box.hi.z(), spec.lo.z() + height);
+  }
+  const double growth_solid = solid * (spec.hi.z() - spec.lo.z()) / (growth.hi.z() - growth.lo.z());
+  if (growth_solid > 0.55)
+    throw InputError(gen.key_path("region_hi"),
+                     "the domain is too low above the region to grow the particles without jamming: "
+                     "raise domain.hi z to at least " +
+                         std::to_string(spec.lo.z() + (spec.hi.z() - spec.lo.z()) * solid / kGrowthSolidFraction));
+  const std::int64_t count = sphere_count_for_porosity(spec);
+  const double scale0 = std::min(0.9, std::cbrt(0.05 / growth_solid));
   if (sim.comm.root()) {
-    auto spheres = place_spheres(spec, scale0);
+    auto spheres = place_spheres(growth, scale0, count);
     assign_spatial_ids(spheres, sim.box);
     for (const auto& s : spheres) sim.particles.add_owned(s.gid, mat, scale0 * s.radius, 1.0, s.x);
   }
   sim.n_global = sim.comm.sum(static_cast<std::int64_t>(sim.particles.n_owned()));
   sim.next_gid = sim.n_global;
   derive_particle_masses(sim);
-  log::info("prepare: " + std::to_string(sim.n_global) + " spheres for porosity " +
-            std::to_string(porosity_target) + ", growing from " + std::to_string(scale0) + " of their size");
+  log::info("prepare: " + std::to_string(sim.n_global) + " spheres (porosity " + std::to_string(spec.porosity) +
+            " in the region), growing from " + std::to_string(scale0) + " of their size");
 
   // Time step of the smallest particle at the start size; bins for the final size.
   finalize_particle_dependent(deck, sim);
   sim.max_radius = spec.radius_max;
   if (!(deck.root().sub("contact").real("skin") > 0.0)) sim.skin = 0.1 * (spec.radius_min + spec.radius_max);
 
-  // Growth: the region closed by temporary walls (not across periodic axes), no
-  // friction, no gravity, strong drag. Settling keeps those walls but the top.
+  // Growth: the growth region closed by temporary walls (not across periodic axes),
+  // no gravity, strong drag, growth friction. Settling keeps the walls but the lid.
   const std::size_t n_deck_surfaces = sim.surfaces.size();
   for (int d = 0; d < 3; ++d) {
     if (sim.box.periodic[static_cast<std::size_t>(d)]) continue;
     for (int side = 0; side < 2; ++side) {
-      Vec3 point = side == 0 ? spec.lo : spec.hi, normal = Vec3::Zero();
+      Vec3 point = side == 0 ? growth.lo : growth.hi, normal = Vec3::Zero();
       normal[d] = side == 0 ? 1.0 : -1.0;
       sim.surfaces.push_back(std::make_unique<PlaneWall>(std::string("prepare_") + "xyz"[d] + "01"[side],
                                                          "particles.generate", mat, point, normal));
     }
   }
   const PairTable deck_pairs = sim.pairs;
-  const double growth_friction = gen.real("growth_friction");
   {
     MaterialTable smooth;
     for (int m = 0; m < sim.materials.size(); ++m) {
       Material copy = sim.materials[m];
-      copy.friction = growth_friction;
+      copy.friction = gen.real("growth_friction");
       smooth.add(copy);
     }
     sim.pairs = PairTable(smooth, {});
@@ -127,8 +162,9 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   engine.start();
   const double dt = sim.dt();
   engine.set_drag(1.0 / (200.0 * dt));
-  const int stages = static_cast<int>(std::ceil((1.0 - scale0) / 0.004));
-  const auto steps_per_stage = static_cast<std::int64_t>(std::max(20.0, std::ceil(10.0 * sim.time_step.reference_time / dt)));
+  const int stages = static_cast<int>(std::ceil((1.0 - scale0) / 0.01));
+  const auto steps_per_stage =
+      static_cast<std::int64_t>(std::max(20.0, std::ceil(5.0 * sim.time_step.reference_time / dt)));
   double scale = scale0;
   for (int k = 1; k <= stages; ++k) {
     const double next = scale0 + (1.0 - scale0) * k / stages;
@@ -136,23 +172,32 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
     scale = next;
     engine.force_rebuild();
     engine.recompute_forces();
-    run_steps(engine, steps_per_stage);
+    run_steps(engine, sim, steps_per_stage, "growing");
   }
-  run_steps(engine, 20 * steps_per_stage);
 
-  // Settling: open the lid, deck friction, gravity, light drag.
+  // Settling: lid off. The column first compacts under amplified gravity (a fall of
+  // the stretched height takes ~1/sqrt(factor) as long) with growth friction and drag,
+  // then relaxes under true gravity with the deck's friction while the drag takes out
+  // what kinetic energy is left.
   sim.surfaces.erase(std::remove_if(sim.surfaces.begin() + static_cast<std::ptrdiff_t>(n_deck_surfaces),
                                     sim.surfaces.end(),
-                                    [](const auto& s) { return s->name() == "prepare_z1"; }),
+                                    [](const auto& sf) { return sf->name() == "prepare_z1"; }),
                      sim.surfaces.end());
   sim.surface_lists.clear();
-  sim.pairs = deck_pairs;
-  sim.gravity = gravity;
+  constexpr double kCompactionGravityFactor = 10.0;
+  sim.gravity = kCompactionGravityFactor * gravity;
   engine.set_drag(20.0);
   engine.force_rebuild();
   engine.recompute_forces();
-  const auto settle_steps = static_cast<std::int64_t>(std::ceil(gen.real("settle_time") / dt));
-  run_steps(engine, settle_steps);
+  // The full-size particles allow the case's own time step (Rayleigh time grows with r).
+  finalize_particle_dependent(deck, sim);
+  const auto settle_steps = static_cast<std::int64_t>(std::ceil(gen.real("settle_time") / sim.dt()));
+  run_steps(engine, sim, settle_steps / 2, "compacting");
+  sim.gravity = gravity;
+  sim.pairs = deck_pairs;
+  run_steps(engine, sim, settle_steps * 3 / 10, "settling with friction");
+  engine.set_drag(200.0);
+  run_steps(engine, sim, settle_steps - settle_steps / 2 - settle_steps * 3 / 10, "coming to rest");
 
   auto& p = sim.particles;
   for (std::size_t i = 0; i < p.n_owned(); ++i) {
@@ -176,7 +221,8 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   bed.porosity = interior_porosity(sim, spec);
   bed.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   log::info("prepare: settled " + std::to_string(bed.particles) + " particles, interior porosity " +
-            std::to_string(bed.porosity) + " (target " + std::to_string(porosity_target) + "), " +
+            std::to_string(bed.porosity) + " (the count was set for " + std::to_string(spec.porosity) +
+            "; lower particles.generate.growth_friction for a denser bed, raise it for a looser one), " +
             std::to_string(bed.wall_seconds) + " s");
   return bed;
 }

@@ -19,8 +19,8 @@ std::int64_t sphere_count_for_porosity(const GenerateSpec& spec) {
   return static_cast<std::int64_t>(std::llround((1.0 - spec.porosity) * volume / mean_volume));
 }
 
-std::vector<SphereRecord> place_spheres(const GenerateSpec& spec, double scale) {
-  const std::int64_t n = sphere_count_for_porosity(spec);
+std::vector<SphereRecord> place_spheres(const GenerateSpec& spec, double scale, std::int64_t count) {
+  const std::int64_t n = count >= 0 ? count : sphere_count_for_porosity(spec);
   std::mt19937_64 rng(spec.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const Vec3 len = spec.hi - spec.lo;

@@ -45,3 +45,13 @@ foreach(np 2 3 1)
   set_tests_properties(restart_from_np2_on_np${np} PROPERTIES LABELS mpi FIXTURES_REQUIRED restart PROCESSORS 2
     ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
 endforeach()
+
+# Load balance: a bed filling the bottom 30% of the box, 4 ranks after METIS, must have
+# a particle-count imbalance (max/mean over ranks) below 1.1.
+add_test(NAME load_balance_bed30_np4
+  COMMAND ${SUPPORT}/run_compare.sh 4 ${WORK}/balance_np4 - $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/bed30.yaml)
+set_tests_properties(load_balance_bed30_np4 PROPERTIES LABELS mpi FIXTURES_SETUP balance PROCESSORS 2
+  ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+add_test(NAME load_balance_bed30_np4_below_1.1
+  COMMAND ${SUPPORT}/json_check.sh ${WORK}/balance_np4/run.json "j['run']['particle_count_imbalance'] < 1.1")
+set_tests_properties(load_balance_bed30_np4_below_1.1 PROPERTIES LABELS mpi FIXTURES_REQUIRED balance)

@@ -1,1 +1,23 @@
 # Regression cases run the kerf program on small decks.
+set(SUPPORT ${PROJECT_SOURCE_DIR}/tests/support)
+set(WORK ${CMAKE_BINARY_DIR}/tests/regression_runs)
+
+# Bad input: every deck in bad_decks/ must be refused before any compute, with exit
+# code 2 and the message its first line expects, leaving earlier output alone.
+file(GLOB bad_decks CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks/*.yaml)
+foreach(deck ${bad_decks})
+  get_filename_component(case ${deck} NAME_WE)
+  add_test(NAME bad_deck_${case}
+    COMMAND ${SUPPORT}/bad_deck_check.sh $<TARGET_FILE:kerf> ${deck} ${WORK}/bad_${case})
+  set_tests_properties(bad_deck_${case} PROPERTIES LABELS regression TIMEOUT 60
+    ENVIRONMENT "${KERF_TEST_ENV}")
+endforeach()
+# Overrides from the command line are checked like deck keys.
+add_test(NAME bad_deck_set_unknown_key
+  COMMAND ${SUPPORT}/bad_deck_check.sh $<TARGET_FILE:kerf> ${CMAKE_CURRENT_SOURCE_DIR}/set_override_base.yaml
+          ${WORK}/bad_set_unknown_key --set time.stepz=5)
+add_test(NAME bad_deck_set_bad_value
+  COMMAND ${SUPPORT}/bad_deck_check.sh $<TARGET_FILE:kerf> ${CMAKE_CURRENT_SOURCE_DIR}/set_override_value.yaml
+          ${WORK}/bad_set_bad_value --set materials.grain.friction=-2)
+set_tests_properties(bad_deck_set_unknown_key bad_deck_set_bad_value PROPERTIES LABELS regression
+  TIMEOUT 60 ENVIRONMENT "${KERF_TEST_ENV}")

@@ -19,9 +19,9 @@ struct GenerateSpec {
 /// Number of spheres with radii uniform in [rmin, rmax] whose volume is (1 - n) V.
 std::int64_t sphere_count_for_porosity(const GenerateSpec& spec);
 
-/// Places sphere_count_for_porosity(spec) spheres with final radii `radius` in the region,
+/// Places `count` spheres (default: sphere_count_for_porosity(spec)) with final radii in the region,
 /// at positions where spheres of radius `scale * radius` do not overlap each other or the
 /// region faces. Deterministic for a seed. InputError if the count cannot be placed.
-std::vector<SphereRecord> place_spheres(const GenerateSpec& spec, double scale);
+std::vector<SphereRecord> place_spheres(const GenerateSpec& spec, double scale, std::int64_t count = -1);
 
 }  // namespace kerf
