@@ -21,7 +21,9 @@ include(cmake/KerfModule.cmake)
 
 # Bit-identical results on any rank count need the same floating-point operations in the
 # same order on every rank: no fused multiply-add contraction, no reassociation.
-set(KERF_FP_FLAGS -ffp-contract=off -fno-fast-math)
+# Neither errno from sqrt nor trapping FP exceptions are used, and dropping them lets the
+# contact lanes vectorise (values are unchanged: sqrt and division stay IEEE-exact).
+set(KERF_FP_FLAGS -ffp-contract=off -fno-fast-math -fno-math-errno -fno-trapping-math)
 set(KERF_WARN_FLAGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wconversion
     -Wno-sign-conversion)
 if(KERF_WERROR)

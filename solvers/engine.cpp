@@ -64,7 +64,8 @@ constexpr std::int64_t kStartParticleWeight = 32;
 }  // namespace
 
 void Engine::start() {
-  sim_.decomp = Decomposition(sim_.comm, sim_.box, 2.0 * sim_.max_radius + sim_.skin, sim_.balance.block_bins);
+  sim_.decomp =
+      Decomposition(sim_.comm, sim_.box, 2.0 * sim_.max_radius + sim_.skin, sim_.balance.block_bins);
   for (auto& s : sim_.surfaces) s->set_time(sim_.time);
   sim_.list_time = sim_.time;
   sim_.decomp.repartition(sim_.decomp.block_weights(sim_.particles, kStartParticleWeight, {}));
@@ -77,7 +78,8 @@ void Engine::start() {
 }
 
 void Engine::resume() {
-  sim_.decomp = Decomposition(sim_.comm, sim_.box, 2.0 * sim_.max_radius + sim_.skin, sim_.balance.block_bins);
+  sim_.decomp =
+      Decomposition(sim_.comm, sim_.box, 2.0 * sim_.max_radius + sim_.skin, sim_.balance.block_bins);
   for (auto& s : sim_.surfaces) s->set_time(sim_.time);
   sim_.decomp.repartition(sim_.decomp.block_weights(sim_.particles, kStartParticleWeight, {}));
   sim_.pair_list.stride = sim_.history_stride;
@@ -101,8 +103,10 @@ StepFlags Engine::step(bool want_progress) {
     for (std::size_t i = 0; i < s.particles.n_owned(); ++i) {
       const double v2 = s.particles.v[i].squaredNorm();
       if (!(v2 <= max_v2)) {
-        if (std::isnan(v2)) nan_found = true;
-        else max_v2 = v2;
+        if (std::isnan(v2))
+          nan_found = true;
+        else
+          max_v2 = v2;
       }
     }
     if (std::isnan(max_d2)) nan_found = true;
@@ -110,8 +114,7 @@ StepFlags Engine::step(bool want_progress) {
   }
 
   // One reduction per step carries the rebuild criterion, the guards and the progress wish.
-  double red[5] = {max_d2, max_v2, nan_found ? 1.0 : 0.0, last_overlap_ratio_,
-                   want_progress ? 1.0 : 0.0};
+  double red[5] = {max_d2, max_v2, nan_found ? 1.0 : 0.0, last_overlap_ratio_, want_progress ? 1.0 : 0.0};
   {
     ScopedPhase ph(timers_, Phase::Comm);
     MPI_Allreduce(MPI_IN_PLACE, red, 5, MPI_DOUBLE, MPI_MAX, s.comm.raw());
@@ -196,14 +199,15 @@ void Engine::check_guards(double max_v2, bool nan_found, double overlap_ratio) {
         << " of the " << s.time_step.reference_name << ")";
   } else if (speed) {
     msg << "particle " << c.gid << " at " << vec_text(c.x) << " moves at " << std::sqrt(c.value)
-        << " m/s, above guards.max_speed = " << s.guards.max_speed
-        << " m/s (energy blow-up; dt is " << s.time_step.fraction << " of the "
-        << s.time_step.reference_name << ")";
+        << " m/s, above guards.max_speed = " << s.guards.max_speed << " m/s (energy blow-up; dt is "
+        << s.time_step.fraction << " of the " << s.time_step.reference_name << ")";
   } else {
     msg << "overlap / radius reached " << c.value << " (limit guards.max_overlap = " << s.guards.max_overlap
         << ") between particle " << c.gid << " and ";
-    if (c.other >= 0) msg << "particle " << c.other;
-    else msg << "surface '" << s.surfaces[static_cast<std::size_t>(-2 - c.other)]->name() << "'";
+    if (c.other >= 0)
+      msg << "particle " << c.other;
+    else
+      msg << "surface '" << s.surfaces[static_cast<std::size_t>(-2 - c.other)]->name() << "'";
     msg << ": the contact is too soft for the load, or a tool moves too fast into the bed";
   }
   throw GuardError(msg.str());
@@ -284,8 +288,8 @@ void Engine::rebuild(bool due) {
   {
     ScopedPhase ph(timers_, Phase::Neighbor);
     build_pair_list(s.particles, s.decomp.grid(), s.skin, s.pair_records, s.pair_list);
-    build_surface_lists(s.particles, s.surfaces, list_offsets(s), s.skin, s.history_stride,
-                        s.surface_records, s.surface_lists);
+    build_surface_lists(s.particles, s.surfaces, list_offsets(s), s.skin, s.history_stride, s.surface_records,
+                        s.surface_lists);
     s.pair_records.clear();
     s.surface_records.clear();
   }
@@ -302,7 +306,7 @@ void Engine::compute_forces() {
     std::fill(p.torque.begin(), p.torque.end(), Vec3::Zero());
     dispatch_contact_model(s.model, [&](auto law) {
       using Law = decltype(law);
-      pair_stats_ = compute_pair_forces<Law>(p, s.pair_list, s.pairs, s.box.length(), s.dt());
+      pair_stats_ = compute_pair_forces<Law>(p, s.pair_list, s.pairs, s.box, s.dt());
     });
   }
   {
@@ -338,7 +342,8 @@ std::vector<Vec3> Engine::global_step_forces() const {
     for (int d = 0; d < 3; ++d) buf.push_back(s->step_force[d]);
   sim_.comm.sum_in_place(buf);
   std::vector<Vec3> out;
-  for (std::size_t k = 0; k < sim_.surfaces.size(); ++k) out.emplace_back(buf[3 * k], buf[3 * k + 1], buf[3 * k + 2]);
+  for (std::size_t k = 0; k < sim_.surfaces.size(); ++k)
+    out.emplace_back(buf[3 * k], buf[3 * k + 1], buf[3 * k + 2]);
   return out;
 }
 

@@ -33,11 +33,13 @@ int info_command(bool deck_reference) {
   s << "kerf " << version() << " (" << git_describe() << ")\n"
     << "build       " << build_type() << ", " << compiler() << ", C++20, -ffp-contract=off\n"
     << "MPI         " << mpi_line << "\n"
-    << "PETSc       " << PETSC_VERSION_MAJOR << "." << PETSC_VERSION_MINOR << "." << PETSC_VERSION_SUBMINOR << "\n"
+    << "PETSc       " << PETSC_VERSION_MAJOR << "." << PETSC_VERSION_MINOR << "." << PETSC_VERSION_SUBMINOR
+    << "\n"
     << "HDF5        " << H5_VERS_MAJOR << "." << H5_VERS_MINOR << "." << H5_VERS_RELEASE << " (parallel)\n"
     << "METIS       " << METIS_VER_MAJOR << "." << METIS_VER_MINOR << "." << METIS_VER_SUBMINOR << "\n"
     << "VTK         " << vtkVersion::GetVTKVersion() << "\n"
-    << "Eigen       " << EIGEN_WORLD_VERSION << "." << EIGEN_MAJOR_VERSION << "." << EIGEN_MINOR_VERSION << "\n"
+    << "Eigen       " << EIGEN_WORLD_VERSION << "." << EIGEN_MAJOR_VERSION << "." << EIGEN_MINOR_VERSION
+    << "\n"
     << "contact     ";
   for (const auto& m : kContactModels) s << m.name << " ";
   s << "\n";

@@ -22,14 +22,17 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_option("deck", run.deck, "case deck (YAML)")->required()->check(CLI::ExistingFile);
   run_cmd->add_option("--out,-o", run.out, "output folder")->required();
   run_cmd->add_option("--set,-s", run.overrides, "override a deck key: path.to.key=value (repeatable)");
-  run_cmd->add_option("--restart", run.restart, "continue from a checkpoint file, or 'auto' for the newest in OUT/checkpoint");
+  run_cmd->add_option("--restart", run.restart,
+                      "continue from a checkpoint file, or 'auto' for the newest in OUT/checkpoint");
   run_cmd->add_flag("--quiet,-q", run.quiet, "no progress lines");
   run_cmd->add_option("--warmup", run.warmup, "steps left out of the reported throughput (benchmarks)")
       ->check(CLI::NonNegativeNumber);
 
   kerf::PrepareOptions prep;
   auto* prep_cmd = app.add_subcommand("prepare", "generate and settle a bed, save it as HDF5");
-  prep_cmd->add_option("deck", prep.deck, "deck with particles.source: generate")->required()->check(CLI::ExistingFile);
+  prep_cmd->add_option("deck", prep.deck, "deck with particles.source: generate")
+      ->required()
+      ->check(CLI::ExistingFile);
   prep_cmd->add_option("--out,-o", prep.out, "bed file to write (.h5)")->required();
   prep_cmd->add_option("--set,-s", prep.overrides, "override a deck key: path.to.key=value");
 

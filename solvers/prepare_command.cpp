@@ -16,7 +16,8 @@ int prepare_command(const PrepareOptions& opts) {
   if (deck.root().sub("particles").str("source") != "generate")
     throw InputError("particles.source", "kerf prepare needs particles.source: generate");
   const std::filesystem::path file = opts.out;
-  if (file.extension() != ".h5") throw InputError("--out", "the bed file must end in .h5 (got '" + opts.out + "')");
+  if (file.extension() != ".h5")
+    throw InputError("--out", "the bed file must end in .h5 (got '" + opts.out + "')");
   prepare_bed(deck, sim);
   if (comm.root() && file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
   comm.barrier();

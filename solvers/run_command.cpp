@@ -51,8 +51,9 @@ void initial_particles(const Deck& deck, Simulation& sim, const std::filesystem:
     load_particles_from_file(deck, sim);
     return;
   }
-  const std::string settings = yaml_text(deck.resolved()["particles"]) + "\n" + yaml_text(deck.resolved()["materials"]) +
-                               "\n" + yaml_text(deck.resolved()["walls"]) + "\n" + yaml_text(deck.resolved()["domain"]);
+  const std::string settings =
+      yaml_text(deck.resolved()["particles"]) + "\n" + yaml_text(deck.resolved()["materials"]) + "\n" +
+      yaml_text(deck.resolved()["walls"]) + "\n" + yaml_text(deck.resolved()["domain"]);
   const auto bed = out / "bed.h5";
   if (part.sub("generate").flag("reuse") && bed_settings(bed) == settings) {
     log::info("particles: reusing the bed in " + bed.string());
@@ -91,18 +92,23 @@ void report_start(const Simulation& sim, Engine& engine, bool resumed) {
   std::ostringstream s;
   s.precision(4);
   s << "kerf " << version() << " (" << git_describe() << ") on " << sim.comm.size() << " rank(s)\n"
-    << "  case        " << sim.name << (resumed ? " (resumed at step " + std::to_string(sim.step) + ")" : "") << "\n"
+    << "  case        " << sim.name << (resumed ? " (resumed at step " + std::to_string(sim.step) + ")" : "")
+    << "\n"
     << "  particles   " << sim.n_global << ", largest radius " << sim.max_radius << " m\n"
     << "  contact     " << contact_model_name(sim.model) << ", skin " << sim.skin << " m\n"
-    << "  time step   " << sim.dt() << " s = " << sim.time_step.fraction << " of the " << sim.time_step.reference_name
-    << " (" << sim.time_step.reference_time << " s; stable limit " << sim.time_step.max_fraction << ")"
+    << "  time step   " << sim.dt() << " s = " << sim.time_step.fraction << " of the "
+    << sim.time_step.reference_name << " (" << sim.time_step.reference_time << " s; stable limit "
+    << sim.time_step.max_fraction << ")"
     << (sim.time_step.forced_unstable ? "  ** ABOVE THE STABLE LIMIT **" : "") << "\n"
-    << "  steps       " << sim.step << " -> " << sim.steps_to_run << " (" << static_cast<double>(sim.steps_to_run) * sim.dt() << " s)\n"
-    << "  bins        " << g.dims()[0] << " x " << g.dims()[1] << " x " << g.dims()[2] << " of " << g.size().x()
-    << " m, blocks of " << sim.balance.block_bins << "^3, particle imbalance " << imbalance << "\n"
+    << "  steps       " << sim.step << " -> " << sim.steps_to_run << " ("
+    << static_cast<double>(sim.steps_to_run) * sim.dt() << " s)\n"
+    << "  bins        " << g.dims()[0] << " x " << g.dims()[1] << " x " << g.dims()[2] << " of "
+    << g.size().x() << " m, blocks of " << sim.balance.block_bins << "^3, particle imbalance " << imbalance
+    << "\n"
     << "  memory      " << bytes_per << " bytes/particle (particles + lists)\n"
     << "  pore water  none (DEM only)\n";
-  for (const auto& surf : sim.surfaces) s << "  surface     " << surf->name() << ": " << surf->describe() << "\n";
+  for (const auto& surf : sim.surfaces)
+    s << "  surface     " << surf->name() << ": " << surf->describe() << "\n";
   std::fputs(s.str().c_str(), stdout);
   std::fflush(stdout);
 }
@@ -136,7 +142,8 @@ nlohmann::json run_json(const Deck& deck, const Simulation& sim, const Engine& e
               {"peak_rss_bytes_rank0", peak_rss_bytes()}};
   nlohmann::json phases;
   for (int k = 0; k < static_cast<int>(Phase::Count); ++k)
-    phases[std::string(kPhaseNames[static_cast<std::size_t>(k)])] = engine.timers().get(static_cast<Phase>(k));
+    phases[std::string(kPhaseNames[static_cast<std::size_t>(k)])] =
+        engine.timers().get(static_cast<Phase>(k));
   j["timings_rank0"] = phases;
   return j;
 }
@@ -160,8 +167,8 @@ void print_tool_means(const Simulation& sim, const RunOutput& output) {
       mean[d] /= static_cast<double>(rows.size() - from);
     }
     std::printf("mean force on %s (steps %lld-%lld): Fx %.5g N, Fy %.5g N, Fz %.5g N\n", surf->name().c_str(),
-                static_cast<long long>(rows[from - 1][0]) + 1, static_cast<long long>(rows.back()[0]), mean[0],
-                mean[1], mean[2]);
+                static_cast<long long>(rows[from - 1][0]) + 1, static_cast<long long>(rows.back()[0]),
+                mean[0], mean[1], mean[2]);
   }
 }
 
@@ -178,7 +185,8 @@ int run_command(const RunOptions& opts) {
   const bool resumed = !restart.empty();
   if (resumed) {
     sim.pair_records.stride = sim.surface_records.stride = sim.history_stride;
-    const CheckpointMeta meta = read_checkpoint(comm, restart, sim.particles, sim.pair_records, sim.surface_records);
+    const CheckpointMeta meta =
+        read_checkpoint(comm, restart, sim.particles, sim.pair_records, sim.surface_records);
     derive_particle_masses(sim);
     sim.step = meta.step;
     sim.time = meta.time;
@@ -202,14 +210,17 @@ int run_command(const RunOptions& opts) {
     check_initial_overlaps(sim);
   }
   sim.steps_to_run = requested_steps(deck, sim.dt());
-  if (sim.steps_to_run <= 0) throw InputError("time.steps", "nothing to run: set time.steps or time.duration > 0");
+  if (sim.steps_to_run <= 0)
+    throw InputError("time.steps", "nothing to run: set time.steps or time.duration > 0");
 
   // Everything is checked: only now is the output folder touched.
   if (comm.root()) std::filesystem::create_directories(out);
   comm.barrier();
   Engine engine(sim);
-  if (resumed) engine.resume();
-  else engine.start();
+  if (resumed)
+    engine.resume();
+  else
+    engine.start();
   report_start(sim, engine, resumed);
   RunOutput output(sim, engine, out, resumed ? sim.step : -1, yaml_text(deck.resolved()));
 
@@ -248,7 +259,8 @@ int run_command(const RunOptions& opts) {
   const double timed = std::chrono::duration<double>(t_end - t_timed).count();
   output.write_final();
   const double pss =
-      timed > 0.0 ? static_cast<double>(sim.n_global) * static_cast<double>(sim.step - timed_from) / timed : 0.0;
+      timed > 0.0 ? static_cast<double>(sim.n_global) * static_cast<double>(sim.step - timed_from) / timed
+                  : 0.0;
   // Balance and memory over all ranks (collective, so before the root-only part).
   const auto owned = static_cast<std::int64_t>(sim.particles.n_owned());
   const double mean_owned = static_cast<double>(comm.sum(owned)) / comm.size();
@@ -263,10 +275,11 @@ int run_command(const RunOptions& opts) {
     info["run"]["bytes_per_particle"] =
         sim.n_global > 0 ? static_cast<double>(rss_sum) / static_cast<double>(sim.n_global) : 0.0;
     write_json_file(out / "run.json", info);
-    std::printf("done: %lld steps in %.2f s wall (%lld timed in %.2f s), %.4g particle-steps/s, %lld rebuilds, "
-                "%lld particles\n",
-                static_cast<long long>(sim.step - first), wall, static_cast<long long>(sim.step - timed_from), timed,
-                pss, static_cast<long long>(sim.rebuilds), static_cast<long long>(sim.n_global));
+    std::printf(
+        "done: %lld steps in %.2f s wall (%lld timed in %.2f s), %.4g particle-steps/s, %lld rebuilds, "
+        "%lld particles\n",
+        static_cast<long long>(sim.step - first), wall, static_cast<long long>(sim.step - timed_from), timed,
+        pss, static_cast<long long>(sim.rebuilds), static_cast<long long>(sim.n_global));
     print_tool_means(sim, output);
     std::fflush(stdout);
   }

@@ -12,7 +12,10 @@ namespace kerf {
 
 RunOutput::RunOutput(Simulation& sim, Engine& engine, const std::filesystem::path& out,
                      std::int64_t resume_step, std::string deck_yaml)
-    : sim_(sim), engine_(engine), out_(out), deck_yaml_(std::move(deck_yaml)),
+    : sim_(sim),
+      engine_(engine),
+      out_(out),
+      deck_yaml_(std::move(deck_yaml)),
       series_(out / "series.csv", series_columns(), resume_step, sim.comm.root()),
       started_(std::chrono::steady_clock::now()) {
   if (sim.output.vtk_interval > 0) vtk_ = VtkOutput(sim.comm, out / "vtk", resume_step);
@@ -26,8 +29,9 @@ RunOutput::RunOutput(Simulation& sim, Engine& engine, const std::filesystem::pat
 }
 
 std::vector<std::string> RunOutput::series_columns() const {
-  std::vector<std::string> c = {"step", "time", "particles", "removed", "kinetic_energy", "contacts",
-                                "surface_contacts", "max_overlap", "rebuilds"};
+  std::vector<std::string> c = {"step",           "time",     "particles",        "removed",
+                                "kinetic_energy", "contacts", "surface_contacts", "max_overlap",
+                                "rebuilds"};
   for (const auto& s : sim_.surfaces) {
     const std::string& n = s->name();
     if (s->is_tool())
@@ -51,18 +55,25 @@ void RunOutput::write_series_row() {
   const std::size_t ns = sim_.surfaces.size();
   for (std::size_t k = 0; k < ns; ++k) {
     // Mean over the steps since the last row; the current step alone for the first row.
-    const Vec3 f = sums.steps > 0 ? Vec3(sums.force[k] / static_cast<double>(sums.steps))
-                                  : sim_.surfaces[k]->step_force;
+    const Vec3 f =
+        sums.steps > 0 ? Vec3(sums.force[k] / static_cast<double>(sums.steps)) : sim_.surfaces[k]->step_force;
     const Vec3 t = sums.steps > 0 ? Vec3(sums.torque[k] / static_cast<double>(sums.steps))
                                   : sim_.surfaces[k]->step_torque;
     for (int d = 0; d < 3; ++d) buf.push_back(f[d]);
     for (int d = 0; d < 3; ++d) buf.push_back(t[d]);
   }
   sim_.comm.sum_in_place(buf);
-  double overlap = std::max(engine_.pair_stats().max_overlap_ratio, engine_.surface_stats().max_overlap_ratio);
+  double overlap =
+      std::max(engine_.pair_stats().max_overlap_ratio, engine_.surface_stats().max_overlap_ratio);
   overlap = sim_.comm.max(overlap);
-  std::vector<double> row = {static_cast<double>(sim_.step), sim_.time, static_cast<double>(sim_.n_global),
-                             static_cast<double>(sim_.removed), buf[0], buf[1], buf[2], overlap,
+  std::vector<double> row = {static_cast<double>(sim_.step),
+                             sim_.time,
+                             static_cast<double>(sim_.n_global),
+                             static_cast<double>(sim_.removed),
+                             buf[0],
+                             buf[1],
+                             buf[2],
+                             overlap,
                              static_cast<double>(sim_.rebuilds)};
   for (std::size_t k = 0; k < ns; ++k) {
     const Surface& s = *sim_.surfaces[k];
@@ -137,20 +148,24 @@ void RunOutput::write_final() {
 
 void RunOutput::print_progress() {
   const double ke = sim_.comm.sum(kinetic_energy(sim_.particles));
-  double overlap = std::max(engine_.pair_stats().max_overlap_ratio, engine_.surface_stats().max_overlap_ratio);
+  double overlap =
+      std::max(engine_.pair_stats().max_overlap_ratio, engine_.surface_stats().max_overlap_ratio);
   overlap = sim_.comm.max(overlap);
   if (!sim_.comm.root()) return;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   const auto done = sim_.step - first_step_;
   const double pss = wall > 0.0 ? static_cast<double>(sim_.n_global) * static_cast<double>(done) / wall : 0.0;
-  const double eta = done > 0 ? wall / static_cast<double>(done) * static_cast<double>(sim_.steps_to_run - sim_.step) : 0.0;
+  const double eta =
+      done > 0 ? wall / static_cast<double>(done) * static_cast<double>(sim_.steps_to_run - sim_.step) : 0.0;
   char line[256];
   std::snprintf(line, sizeof line,
                 "step %lld/%lld (%3.0f%%)  t = %.4e s  %.3g particle-steps/s  ETA %dm%02ds  KE = %.3e J  "
                 "max overlap/r = %.2e",
                 static_cast<long long>(sim_.step), static_cast<long long>(sim_.steps_to_run),
-                100.0 * static_cast<double>(sim_.step) / static_cast<double>(std::max<std::int64_t>(1, sim_.steps_to_run)),
-                sim_.time, pss, static_cast<int>(eta / 60), static_cast<int>(std::fmod(eta, 60.0)), ke, overlap);
+                100.0 * static_cast<double>(sim_.step) /
+                    static_cast<double>(std::max<std::int64_t>(1, sim_.steps_to_run)),
+                sim_.time, pss, static_cast<int>(eta / 60), static_cast<int>(std::fmod(eta, 60.0)), ke,
+                overlap);
   log::info(line);
 }
 

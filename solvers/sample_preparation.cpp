@@ -30,13 +30,16 @@ GenerateSpec read_spec(const DeckView& gen, const Box& box) {
   spec.porosity = gen.real("porosity");
   spec.seed = static_cast<std::uint64_t>(gen.integer("seed"));
   if (spec.radius_max < spec.radius_min)
-    throw InputError(gen.key_path("radius_max"), "must be >= radius_min (" + std::to_string(spec.radius_min) + " m)");
+    throw InputError(gen.key_path("radius_max"),
+                     "must be >= radius_min (" + std::to_string(spec.radius_min) + " m)");
   for (int d = 0; d < 3; ++d) {
-    if (!(spec.hi[d] > spec.lo[d])) throw InputError(gen.key_path("region_hi"), "must exceed region_lo in every component");
+    if (!(spec.hi[d] > spec.lo[d]))
+      throw InputError(gen.key_path("region_hi"), "must exceed region_lo in every component");
     if (spec.lo[d] < box.lo[d] || spec.hi[d] > box.hi[d])
       throw InputError(gen.key_path("region_lo"), "the region must lie inside the domain");
     if (spec.hi[d] - spec.lo[d] < 4.0 * spec.radius_max)
-      throw InputError(gen.key_path("region_hi"), "the region must be at least 4 radius_max wide on every axis");
+      throw InputError(gen.key_path("region_hi"),
+                       "the region must be at least 4 radius_max wide on every axis");
   }
   return spec;
 }
@@ -112,10 +115,11 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   }
   const double growth_solid = solid * (spec.hi.z() - spec.lo.z()) / (growth.hi.z() - growth.lo.z());
   if (growth_solid > 0.55)
-    throw InputError(gen.key_path("region_hi"),
-                     "the domain is too low above the region to grow the particles without jamming: "
-                     "raise domain.hi z to at least " +
-                         std::to_string(spec.lo.z() + (spec.hi.z() - spec.lo.z()) * solid / kGrowthSolidFraction));
+    throw InputError(
+        gen.key_path("region_hi"),
+        "the domain is too low above the region to grow the particles without jamming: "
+        "raise domain.hi z to at least " +
+            std::to_string(spec.lo.z() + (spec.hi.z() - spec.lo.z()) * solid / kGrowthSolidFraction));
   const std::int64_t count = sphere_count_for_porosity(spec);
   const double scale0 = std::min(0.9, std::cbrt(0.05 / growth_solid));
   if (sim.comm.root()) {
@@ -126,8 +130,9 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   sim.n_global = sim.comm.sum(static_cast<std::int64_t>(sim.particles.n_owned()));
   sim.next_gid = sim.n_global;
   derive_particle_masses(sim);
-  log::info("prepare: " + std::to_string(sim.n_global) + " spheres (porosity " + std::to_string(spec.porosity) +
-            " in the region), growing from " + std::to_string(scale0) + " of their size");
+  log::info("prepare: " + std::to_string(sim.n_global) + " spheres (porosity " +
+            std::to_string(spec.porosity) + " in the region), growing from " + std::to_string(scale0) +
+            " of their size");
 
   // Time step of the smallest particle at the start size; bins for the final size.
   finalize_particle_dependent(deck, sim);
@@ -179,10 +184,10 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   // the stretched height takes ~1/sqrt(factor) as long) with growth friction and drag,
   // then relaxes under true gravity with the deck's friction while the drag takes out
   // what kinetic energy is left.
-  sim.surfaces.erase(std::remove_if(sim.surfaces.begin() + static_cast<std::ptrdiff_t>(n_deck_surfaces),
-                                    sim.surfaces.end(),
-                                    [](const auto& sf) { return sf->name() == "prepare_z1"; }),
-                     sim.surfaces.end());
+  sim.surfaces.erase(
+      std::remove_if(sim.surfaces.begin() + static_cast<std::ptrdiff_t>(n_deck_surfaces), sim.surfaces.end(),
+                     [](const auto& sf) { return sf->name() == "prepare_z1"; }),
+      sim.surfaces.end());
   sim.surface_lists.clear();
   constexpr double kCompactionGravityFactor = 10.0;
   sim.gravity = kCompactionGravityFactor * gravity;

@@ -11,7 +11,7 @@ namespace kerf {
 
 struct PreparedBed {
   std::int64_t particles = 0;
-  double porosity = 0.0;       ///< measured in the interior of the region
+  double porosity = 0.0;  ///< measured in the interior of the region
   double wall_seconds = 0.0;
 };
 

@@ -24,8 +24,8 @@ PairCoeffs mix(const Material& a, const Material& b) {
   if (a.youngs_modulus > 0.0 && b.youngs_modulus > 0.0) {
     c.e_star = 1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus +
                       (1.0 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus);
-    c.g_star = 1.0 / ((2.0 - a.poisson_ratio) / a.shear_modulus() +
-                      (2.0 - b.poisson_ratio) / b.shear_modulus());
+    c.g_star =
+        1.0 / ((2.0 - a.poisson_ratio) / a.shear_modulus() + (2.0 - b.poisson_ratio) / b.shear_modulus());
   }
   c.restitution = std::min(a.restitution, b.restitution);
   c.friction = std::min(a.friction, b.friction);
@@ -46,7 +46,8 @@ void finish(PairCoeffs& c) {
 PairTable::PairTable(const MaterialTable& materials, const std::vector<PairOverride>& overrides)
     : n_(materials.size()), table_(static_cast<std::size_t>(n_ * n_)) {
   for (int a = 0; a < n_; ++a)
-    for (int b = 0; b < n_; ++b) table_[static_cast<std::size_t>(a * n_ + b)] = mix(materials[a], materials[b]);
+    for (int b = 0; b < n_; ++b)
+      table_[static_cast<std::size_t>(a * n_ + b)] = mix(materials[a], materials[b]);
   for (const auto& o : overrides) {
     for (auto [a, b] : {std::pair{o.material_a, o.material_b}, std::pair{o.material_b, o.material_a}}) {
       PairCoeffs& c = table_[static_cast<std::size_t>(a * n_ + b)];

@@ -13,8 +13,7 @@ BinGrid::BinGrid(const Box& box, double min_size) : box_(box) {
     const int n = static_cast<int>(std::floor(len[d] / min_size));
     dims_[d] = n < 1 ? 1 : n;
     if (box.periodic[d] && dims_[d] < 3)
-      throw InputError("domain", "periodic axis " + std::to_string(d) + " is " +
-                                     std::to_string(len[d]) +
+      throw InputError("domain", "periodic axis " + std::to_string(d) + " is " + std::to_string(len[d]) +
                                      " m long: needs at least 3 interaction ranges (" +
                                      std::to_string(3.0 * min_size) + " m)");
     size_[d] = len[d] / dims_[d];

@@ -30,9 +30,7 @@ std::string join(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
 
-std::string indexed(const std::string& path, std::size_t i) {
-  return path + "[" + std::to_string(i) + "]";
-}
+std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 std::string comma_list(const std::vector<std::string>& words) {
   std::string out;
@@ -153,9 +151,7 @@ std::string describe(const YAML::Node& n) {
 
 // ---- what a Param accepts --------------------------------------------------------------
 
-bool numeric(Type t) {
-  return t == Type::Int || t == Type::Real || t == Type::Vec3 || t == Type::RealList;
-}
+bool numeric(Type t) { return t == Type::Int || t == Type::Real || t == Type::Vec3 || t == Type::RealList; }
 
 std::string unit_suffix(const Param& p) {
   return numeric(p.type) && !p.unit.empty() ? " [" + p.unit + "]" : "";
@@ -207,8 +203,8 @@ std::string range_rule(const Param& p) {
   std::string rule;
   if (p.min) rule += (p.min_exclusive ? "> " : ">= ") + format_bound(*p.min);
   if (p.max) {
-    rule += (rule.empty() ? "" : " and ") + std::string(p.max_exclusive ? "< " : "<= ") +
-            format_bound(*p.max);
+    rule +=
+        (rule.empty() ? "" : " and ") + std::string(p.max_exclusive ? "< " : "<= ") + format_bound(*p.max);
   }
   return "must be " + rule + unit_suffix(p);
 }
@@ -457,9 +453,8 @@ class Validator {
       const Section& list = *layers.variant_list;
       for (const auto& [value, variant] : list.variants) {
         if (declares(*variant, key)) {
-          return "unknown key for " + list.variant_key + " '" + layers.variant +
-                 "' (it is a key of " + list.variant_key + " '" + value +
-                 "'); allowed keys: " + comma_list(allowed);
+          return "unknown key for " + list.variant_key + " '" + layers.variant + "' (it is a key of " +
+                 list.variant_key + " '" + value + "'); allowed keys: " + comma_list(allowed);
         }
       }
     }
@@ -506,16 +501,13 @@ class Validator {
       if (s.required) problems_.add(path, "required section is missing or empty");
       return;
     }
-    auto items =
-        s.kind == Section::Kind::NamedMap ? named_map(s, *given, path) : list(s, *given, path);
+    auto items = s.kind == Section::Kind::NamedMap ? named_map(s, *given, path) : list(s, *given, path);
     if (items) out[s.key] = *items;
   }
 
-  std::optional<YAML::Node> named_map(const Section& s, const YAML::Node& in,
-                                      const std::string& path) {
+  std::optional<YAML::Node> named_map(const Section& s, const YAML::Node& in, const std::string& path) {
     if (!in.IsMap()) {
-      problems_.add(path,
-                    "expected a map of named entries (name: {key: value}), got " + describe(in));
+      problems_.add(path, "expected a map of named entries (name: {key: value}), got " + describe(in));
       return std::nullopt;
     }
     YAML::Node out(YAML::NodeType::Map);
@@ -554,8 +546,7 @@ class Validator {
 
   YAML::Node variant_item(const Section& s, const YAML::Node& item, const std::string& path) {
     if (!item.IsMap()) {
-      problems_.add(path,
-                    "expected a map of keys with '" + s.variant_key + "', got " + describe(item));
+      problems_.add(path, "expected a map of keys with '" + s.variant_key + "', got " + describe(item));
       return YAML::Node(YAML::NodeType::Map);
     }
     std::vector<std::string> names;
@@ -638,8 +629,8 @@ bool set_at(YAML::Node node, const std::vector<Step>& steps, std::size_t i, cons
     }
     if (k >= node.size()) {
       const std::size_t n = node.size();
-      why = "'" + walked + "' has no item [" + std::to_string(k) + "] (it has " +
-            std::to_string(n) + (n == 1 ? " item)" : " items)");
+      why = "'" + walked + "' has no item [" + std::to_string(k) + "] (it has " + std::to_string(n) +
+            (n == 1 ? " item)" : " items)");
       return false;
     }
     if (last) {
@@ -721,8 +712,8 @@ std::string read_file(const fs::path& file) {
   return text.str();
 }
 
-YAML::Node resolve(YAML::Node tree, const std::vector<std::string>& overrides,
-                   const Section& schema, const fs::path& base) {
+YAML::Node resolve(YAML::Node tree, const std::vector<std::string>& overrides, const Section& schema,
+                   const fs::path& base) {
   Problems problems;
   if (!tree.IsDefined() || tree.IsNull()) tree.reset(YAML::Node(YAML::NodeType::Map));
   if (tree.IsMap()) {
@@ -851,13 +842,11 @@ std::array<bool, 3> DeckView::bool3(const std::string& key) const {
 }
 
 std::vector<double> DeckView::reals(const std::string& key) const {
-  return sequence_of<double>(need(node_, path_, key), key_path(key), "a list of real numbers",
-                             parse_real);
+  return sequence_of<double>(need(node_, path_, key), key_path(key), "a list of real numbers", parse_real);
 }
 
 std::vector<std::string> DeckView::strings(const std::string& key) const {
-  return sequence_of<std::string>(need(node_, path_, key), key_path(key), "a list of strings",
-                                  as_text);
+  return sequence_of<std::string>(need(node_, path_, key), key_path(key), "a list of strings", as_text);
 }
 
 DeckView DeckView::sub(const std::string& key) const {

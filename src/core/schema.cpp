@@ -84,8 +84,7 @@ std::string allowed_text(const Param& p) {
   std::string out;
   if (p.min) out += (p.min_exclusive ? "> " : ">= ") + format_bound(*p.min);
   if (p.max)
-    out += (out.empty() ? "" : ", ") + std::string(p.max_exclusive ? "< " : "<= ") +
-           format_bound(*p.max);
+    out += (out.empty() ? "" : ", ") + std::string(p.max_exclusive ? "< " : "<= ") + format_bound(*p.max);
   for (std::size_t i = 0; i < p.choices.size(); ++i) {
     out += (i == 0 ? "`" : ", `") + p.choices[i] + "`";
   }
@@ -111,8 +110,8 @@ std::string code(const std::string& text) { return text.empty() ? "" : "`" + tex
 
 void table_row(std::ostringstream& md, const std::string& path, const Param& p) {
   std::string def = p.required ? "required" : code(p.default_value);
-  md << "| " << code(path) << " | " << type_name(p) << " | " << cell(p.unit) << " | " << cell(def)
-     << " | " << cell(allowed_text(p)) << " | " << cell(p.doc) << " |\n";
+  md << "| " << code(path) << " | " << type_name(p) << " | " << cell(p.unit) << " | " << cell(def) << " | "
+     << cell(allowed_text(p)) << " | " << cell(p.doc) << " |\n";
 }
 
 void table_header(std::ostringstream& md) {
@@ -220,8 +219,7 @@ Section& Section::variant_list(std::string name, std::string by, std::string tex
 
 Section& Section::variant(std::string value, std::string text) {
   if (kind != Kind::List || variant_key.empty()) {
-    throw Error("schema: variant '" + value + "' added to '" + key +
-                "', which is not a variant list");
+    throw Error("schema: variant '" + value + "' added to '" + key + "', which is not a variant list");
   }
   if (value.empty() || variants.count(value) != 0) {
     throw Error("schema: variant '" + value + "' of '" + key + "' is empty or declared twice");
@@ -239,8 +237,7 @@ const Param* Section::find_param(const std::string& name) const {
     const Section* s = walk(*this, parts);
     return s == nullptr ? nullptr : s->find_param(parts.back());
   }
-  auto it =
-      std::find_if(params.begin(), params.end(), [&](const Param& p) { return p.key == name; });
+  auto it = std::find_if(params.begin(), params.end(), [&](const Param& p) { return p.key == name; });
   return it == params.end() ? nullptr : &*it;
 }
 
@@ -250,8 +247,7 @@ const Section* Section::find_section(const std::string& name) const {
     const Section* s = walk(*this, parts);
     return s == nullptr ? nullptr : s->find_section(parts.back());
   }
-  auto it =
-      std::find_if(sections.begin(), sections.end(), [&](const auto& s) { return s->key == name; });
+  auto it = std::find_if(sections.begin(), sections.end(), [&](const auto& s) { return s->key == name; });
   return it == sections.end() ? nullptr : it->get();
 }
 
@@ -284,8 +280,7 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
-std::optional<std::string> closest(const std::string& word,
-                                   const std::vector<std::string>& candidates) {
+std::optional<std::string> closest(const std::string& word, const std::vector<std::string>& candidates) {
   const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
   std::optional<std::string> best;
   std::size_t best_d = 0, best_prefix = 0;

@@ -8,7 +8,8 @@ namespace kerf {
 
 PlaneWall::PlaneWall(std::string name, std::string key_path, int material, const Vec3& point,
                      const Vec3& normal)
-    : Surface(std::move(name), std::move(key_path), material, false), point_(point),
+    : Surface(std::move(name), std::move(key_path), material, false),
+      point_(point),
       normal_(normal.normalized()) {}
 
 double PlaneWall::signed_distance(const Vec3& c, const Vec3& offset, Vec3& normal, Vec3& point) const {
@@ -42,10 +43,13 @@ std::string PlaneWall::describe() const {
   return s.str();
 }
 
-BladeTool::BladeTool(std::string name, std::string key_path, int material, const Vec3& edge,
-                     double width, double height, double thickness, double angle_rad)
-    : Surface(std::move(name), std::move(key_path), material, true), edge_(edge),
-      width_(width), height_(height), thickness_(thickness) {
+BladeTool::BladeTool(std::string name, std::string key_path, int material, const Vec3& edge, double width,
+                     double height, double thickness, double angle_rad)
+    : Surface(std::move(name), std::move(key_path), material, true),
+      edge_(edge),
+      width_(width),
+      height_(height),
+      thickness_(thickness) {
   e_normal_ = Vec3(std::sin(angle_rad), 0.0, std::cos(angle_rad));
   e_up_ = Vec3(-std::cos(angle_rad), 0.0, std::sin(angle_rad));
   e_width_ = Vec3::UnitY();
@@ -78,8 +82,16 @@ double BladeTool::signed_distance(const Vec3& c, const Vec3& offset, Vec3& norma
   int best_axis = 0;
   double best_sign = 1.0;
   for (int a = 0; a < 3; ++a) {
-    if (q[a] - lo[a] < best) { best = q[a] - lo[a]; best_axis = a; best_sign = -1.0; }
-    if (hi[a] - q[a] < best) { best = hi[a] - q[a]; best_axis = a; best_sign = 1.0; }
+    if (q[a] - lo[a] < best) {
+      best = q[a] - lo[a];
+      best_axis = a;
+      best_sign = -1.0;
+    }
+    if (hi[a] - q[a] < best) {
+      best = hi[a] - q[a];
+      best_axis = a;
+      best_sign = 1.0;
+    }
   }
   normal = best_sign * axis[best_axis];
   point = c + best * normal;

@@ -4,9 +4,9 @@
 
 namespace kerf {
 
-void build_surface_lists(const ParticleStore& p, const SurfaceSet& surfaces,
-                         const std::vector<Vec3>& offsets, double skin, int stride,
-                         const HistoryRecords& records, std::vector<SurfaceList>& lists) {
+void build_surface_lists(const ParticleStore& p, const SurfaceSet& surfaces, const std::vector<Vec3>& offsets,
+                         double skin, int stride, const HistoryRecords& records,
+                         std::vector<SurfaceList>& lists) {
   lists.resize(surfaces.size());
   for (std::size_t s = 0; s < surfaces.size(); ++s) {
     SurfaceList& list = lists[s];

@@ -35,8 +35,7 @@ class H5Id {
  public:
   using Closer = herr_t (*)(hid_t);
   H5Id(hid_t id, Closer close) : id_(id), close_(close) {}
-  H5Id(H5Id&& other) noexcept
-      : id_(std::exchange(other.id_, H5I_INVALID_HID)), close_(other.close_) {}
+  H5Id(H5Id&& other) noexcept : id_(std::exchange(other.id_, H5I_INVALID_HID)), close_(other.close_) {}
   H5Id& operator=(H5Id&&) = delete;
   H5Id(const H5Id&) = delete;
   H5Id& operator=(const H5Id&) = delete;
@@ -57,9 +56,7 @@ struct H5File {
   H5Id dxpl;
   std::string name;
 
-  [[noreturn]] void fail(const std::string& what) const {
-    throw Error("checkpoint " + name + ": " + what);
-  }
+  [[noreturn]] void fail(const std::string& what) const { throw Error("checkpoint " + name + ": " + what); }
   H5Id checked(hid_t id, H5Id::Closer close, const std::string& what) const {
     if (id < 0) fail("cannot " + what);
     return H5Id(id, close);
@@ -198,8 +195,8 @@ void select_rows(const H5File& f, hid_t space, const Rows& rows, const Shape& sh
 
 H5Id memory_space(const H5File& f, const Rows& rows, const Shape& shape) {
   const std::array<hsize_t, 2> dims{rows.count, shape.width};
-  H5Id space = f.checked(H5Screate_simple(shape.rank, dims.data(), nullptr), H5Sclose,
-                         "create a memory space");
+  H5Id space =
+      f.checked(H5Screate_simple(shape.rank, dims.data(), nullptr), H5Sclose, "create a memory space");
   if (rows.count == 0 || shape.width == 0) f.check(H5Sselect_none(space.get()), "select none");
   return space;
 }
@@ -209,13 +206,13 @@ template <class S>
 void write_table(const H5File& f, const std::string& path, const void* data, const Rows& rows,
                  const Shape& shape) {
   const std::array<hsize_t, 2> dims{rows.total, shape.width};
-  H5Id file_space = f.checked(H5Screate_simple(shape.rank, dims.data(), nullptr), H5Sclose,
-                              "create the space of " + path);
+  H5Id file_space =
+      f.checked(H5Screate_simple(shape.rank, dims.data(), nullptr), H5Sclose, "create the space of " + path);
   // Fill values would be written and then overwritten by the data: skip them.
   H5Id dcpl = f.checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "create a dataset list");
   f.check(H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER), "disable fill values");
-  H5Id dset = f.checked(H5Dcreate2(f.file.get(), path.c_str(), H5Scalar<S>::file(),
-                                   file_space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+  H5Id dset = f.checked(H5Dcreate2(f.file.get(), path.c_str(), H5Scalar<S>::file(), file_space.get(),
+                                   H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
                         H5Dclose, "create dataset " + path);
   // An empty table has no storage to write to; every rank sees the same total, so all
   // skip the collective call together.
@@ -232,12 +229,10 @@ H5Id open_dataset(const H5File& f, const std::string& path) {
   // H5Lexists needs every parent to exist, so walk the path one link at a time.
   for (std::size_t slash = path.find('/', 1);; slash = path.find('/', slash + 1)) {
     const std::string prefix = path.substr(0, slash);
-    if (H5Lexists(f.file.get(), prefix.c_str(), H5P_DEFAULT) <= 0)
-      f.fail("missing dataset " + path);
+    if (H5Lexists(f.file.get(), prefix.c_str(), H5P_DEFAULT) <= 0) f.fail("missing dataset " + path);
     if (slash == std::string::npos) break;
   }
-  return f.checked(H5Dopen2(f.file.get(), path.c_str(), H5P_DEFAULT), H5Dclose,
-                   "open dataset " + path);
+  return f.checked(H5Dopen2(f.file.get(), path.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + path);
 }
 
 Shape dataset_shape(const H5File& f, hid_t dset, const std::string& path) {
@@ -287,9 +282,9 @@ void create_group(const H5File& f, const std::string& path) {
 template <class S>
 void write_attribute(const H5File& f, const char* name, S value) {
   H5Id space = f.checked(H5Screate(H5S_SCALAR), H5Sclose, "create a scalar space");
-  H5Id attr = f.checked(
-      H5Acreate2(f.file.get(), name, H5Scalar<S>::file(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
-      H5Aclose, std::string("create attribute ") + name);
+  H5Id attr =
+      f.checked(H5Acreate2(f.file.get(), name, H5Scalar<S>::file(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                H5Aclose, std::string("create attribute ") + name);
   f.check(H5Awrite(attr.get(), H5Scalar<S>::mem(), &value), std::string("write attribute ") + name);
 }
 
@@ -304,17 +299,15 @@ H5Id string_type(const H5File& f) {
 void write_attribute(const H5File& f, const char* name, const std::string& value) {
   H5Id type = string_type(f);
   H5Id space = f.checked(H5Screate(H5S_SCALAR), H5Sclose, "create a scalar space");
-  H5Id attr =
-      f.checked(H5Acreate2(f.file.get(), name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                H5Aclose, std::string("create attribute ") + name);
+  H5Id attr = f.checked(H5Acreate2(f.file.get(), name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                        H5Aclose, std::string("create attribute ") + name);
   const char* text = value.c_str();
   f.check(H5Awrite(attr.get(), type.get(), &text), std::string("write attribute ") + name);
 }
 
 H5Id open_attribute(const H5File& f, const char* name) {
   if (H5Aexists(f.file.get(), name) <= 0) f.fail(std::string("missing attribute ") + name);
-  return f.checked(H5Aopen(f.file.get(), name, H5P_DEFAULT), H5Aclose,
-                   std::string("open attribute ") + name);
+  return f.checked(H5Aopen(f.file.get(), name, H5P_DEFAULT), H5Aclose, std::string("open attribute ") + name);
 }
 
 template <class S>
@@ -421,8 +414,8 @@ void write_particles(const H5File& f, const Comm& comm, ParticleStore& particles
   particles.for_each_field([&](const FieldInfo& info, auto& column) {
     if (!(info.flags & kCheckpoint)) return;
     using T = typename std::decay_t<decltype(column)>::value_type;
-    write_table<typename FieldColumns<T>::Scalar>(f, "/particles/" + std::string(info.name),
-                                                  column.data(), rows, field_shape<T>());
+    write_table<typename FieldColumns<T>::Scalar>(f, "/particles/" + std::string(info.name), column.data(),
+                                                  rows, field_shape<T>());
   });
 }
 
@@ -447,17 +440,16 @@ void read_particles(const H5File& f, const Comm& comm, ParticleStore& particles)
   particles.for_each_field([&](const FieldInfo& info, auto& column) {
     if (!(info.flags & kCheckpoint)) return;
     using T = typename std::decay_t<decltype(column)>::value_type;
-    read_table<typename FieldColumns<T>::Scalar>(f, "/particles/" + std::string(info.name),
-                                                 column.data(), rows, field_shape<T>());
+    read_table<typename FieldColumns<T>::Scalar>(f, "/particles/" + std::string(info.name), column.data(),
+                                                 rows, field_shape<T>());
   });
 }
 
 // --- history ---------------------------------------------------------------------------------
 
 std::vector<std::int64_t> sorted_gids(const ParticleStore& particles) {
-  std::vector<std::int64_t> gids(
-      particles.gid.begin(),
-      particles.gid.begin() + static_cast<std::ptrdiff_t>(particles.n_owned()));
+  std::vector<std::int64_t> gids(particles.gid.begin(),
+                                 particles.gid.begin() + static_cast<std::ptrdiff_t>(particles.n_owned()));
   std::sort(gids.begin(), gids.end());
   return gids;
 }
@@ -493,8 +485,7 @@ void write_history(const H5File& f, const Comm& comm, const std::string& group,
 
 /// Collective: appends the records of `group` for which `wanted(key)` holds.
 template <class Wanted>
-void read_history(const H5File& f, const std::string& group, HistoryRecords& records,
-                  Wanted wanted) {
+void read_history(const H5File& f, const std::string& group, HistoryRecords& records, Wanted wanted) {
   const hsize_t total = table_rows(f, group + "/keys");
   const auto stride = static_cast<hsize_t>(records.stride);
   std::vector<std::int64_t> keys;
@@ -514,8 +505,8 @@ void read_history(const H5File& f, const std::string& group, HistoryRecords& rec
 void check_stride(const H5File& f, const char* attribute, const HistoryRecords& records) {
   const auto stored = read_attribute<std::int32_t>(f, attribute);
   if (stored != records.stride)
-    f.fail(std::string(attribute) + " is " + std::to_string(stored) +
-           " but the contact model needs " + std::to_string(records.stride));
+    f.fail(std::string(attribute) + " is " + std::to_string(stored) + " but the contact model needs " +
+           std::to_string(records.stride));
 }
 
 // --- file names ------------------------------------------------------------------------------
@@ -558,9 +549,8 @@ void throw_if_failed_on_root(const Comm& comm, const std::error_code& ec, const 
 
 }  // namespace
 
-void write_checkpoint(const Comm& comm, const fs::path& file, CheckpointMeta meta,
-                      ParticleStore& particles, const HistoryRecords& pair_history,
-                      const HistoryRecords& surface_history) {
+void write_checkpoint(const Comm& comm, const fs::path& file, CheckpointMeta meta, ParticleStore& particles,
+                      const HistoryRecords& pair_history, const HistoryRecords& surface_history) {
   fs::path tmp = file;
   tmp += ".tmp";
   std::error_code ec;
@@ -581,8 +571,7 @@ void write_checkpoint(const Comm& comm, const fs::path& file, CheckpointMeta met
   }  // H5Fclose on every rank before the rename
   comm.barrier();
   if (comm.root()) fs::rename(tmp, file, ec);
-  throw_if_failed_on_root(comm, ec,
-                          "checkpoint " + file.string() + ": cannot rename from " + tmp.string());
+  throw_if_failed_on_root(comm, ec, "checkpoint " + file.string() + ": cannot rename from " + tmp.string());
 }
 
 CheckpointMeta read_checkpoint_meta(const Comm& comm, const fs::path& file) {
@@ -597,17 +586,15 @@ CheckpointMeta read_checkpoint(const Comm& comm, const fs::path& file, ParticleS
   check_stride(f, "pair_history_stride", pair_history);
   check_stride(f, "surface_history_stride", surface_history);
   read_particles(f, comm, particles);
-  if (static_cast<std::int64_t>(comm.sum(static_cast<std::int64_t>(particles.n_owned()))) !=
-      meta.n_particles)
+  if (static_cast<std::int64_t>(comm.sum(static_cast<std::int64_t>(particles.n_owned()))) != meta.n_particles)
     f.fail("n_particles attribute disagrees with the particle tables");
   const std::vector<std::int64_t> share = sorted_gids(particles);
   pair_history.clear();
   surface_history.clear();
   // A pair is needed by the ranks of both its particles; a surface record only by the
   // rank of its particle (the second key is a surface index, not a gid).
-  read_history(f, kPairGroup, pair_history, [&](std::int64_t a, std::int64_t b) {
-    return contains(share, a) || contains(share, b);
-  });
+  read_history(f, kPairGroup, pair_history,
+               [&](std::int64_t a, std::int64_t b) { return contains(share, a) || contains(share, b); });
   read_history(f, kSurfaceGroup, surface_history,
                [&](std::int64_t a, std::int64_t) { return contains(share, a); });
   return meta;
@@ -628,9 +615,8 @@ void prune_checkpoints(const fs::path& dir, int keep) {
   // keep < 1 would delete the only restart point; treat it as "keep everything".
   if (keep < 1) return;
   const auto found = list_checkpoints(dir);
-  const std::size_t n_delete = found.size() > static_cast<std::size_t>(keep)
-                                   ? found.size() - static_cast<std::size_t>(keep)
-                                   : 0;
+  const std::size_t n_delete =
+      found.size() > static_cast<std::size_t>(keep) ? found.size() - static_cast<std::size_t>(keep) : 0;
   for (std::size_t k = 0; k < n_delete; ++k) {
     std::error_code ec;
     if (!fs::remove(found[k].second, ec) && ec)

@@ -36,8 +36,7 @@ std::vector<std::string> split_lines(const std::string& text) {
 
 /// Keep a row if it is whole and its step is at most `last_step`.
 bool keep_row(const std::string& row, std::size_t n_columns, std::int64_t last_step) {
-  if (static_cast<std::size_t>(std::count(row.begin(), row.end(), ',')) + 1 != n_columns)
-    return false;
+  if (static_cast<std::size_t>(std::count(row.begin(), row.end(), ',')) + 1 != n_columns) return false;
   std::int64_t step = 0;
   const auto [end, ec] = std::from_chars(row.data(), row.data() + row.size(), step);
   const bool whole_step = end == row.data() + row.size() || *end == ',';
@@ -54,8 +53,8 @@ std::string read_file(const fs::path& file) {
 
 /// The rows of an existing series to carry over on restart, or nothing if its columns
 /// differ (then it is moved aside to <file>.old so no data is lost).
-std::vector<std::string> rows_to_keep(const fs::path& file, const std::string& header,
-                                      std::size_t n_columns, std::int64_t last_step) {
+std::vector<std::string> rows_to_keep(const fs::path& file, const std::string& header, std::size_t n_columns,
+                                      std::int64_t last_step) {
   std::vector<std::string> lines = split_lines(read_file(file));
   if (lines.empty() || lines.front() != header) {
     fs::path old = file;

@@ -42,9 +42,7 @@ std::string step_tag(std::int64_t step) {
   return tag;
 }
 
-std::string stem(const char* stream, std::int64_t step) {
-  return std::string(stream) + "_" + step_tag(step);
-}
+std::string stem(const char* stream, std::int64_t step) { return std::string(stream) + "_" + step_tag(step); }
 
 std::string piece_name(const std::string& stem_name, int rank) {
   return stem_name + "_" + std::to_string(rank) + ".vtp";
@@ -208,8 +206,7 @@ std::string pvtp_summary(vtkPolyData* piece, const std::string& stem_name, int n
   xml << "    </PPointData>\n"
       << "    <PPoints>\n"
       << pdata_array(piece->GetPoints()->GetData()) << "    </PPoints>\n";
-  for (int r = 0; r < n_pieces; ++r)
-    xml << "    <Piece Source=\"" << piece_name(stem_name, r) << "\"/>\n";
+  for (int r = 0; r < n_pieces; ++r) xml << "    <Piece Source=\"" << piece_name(stem_name, r) << "\"/>\n";
   xml << "  </PPolyData>\n</VTKFile>\n";
   return xml.str();
 }
@@ -234,8 +231,8 @@ vtkSmartPointer<vtkPolyData> surface_polydata(const std::vector<SurfaceMesh>& su
     for (const auto& t : mesh.triangles) {
       for (const int v : t)
         if (v < 0 || static_cast<std::size_t>(v) >= mesh.points.size())
-          throw Error("surface " + mesh.name + ": triangle vertex " + std::to_string(v) +
-                      " out of range (" + std::to_string(mesh.points.size()) + " points)");
+          throw Error("surface " + mesh.name + ": triangle vertex " + std::to_string(v) + " out of range (" +
+                      std::to_string(mesh.points.size()) + " points)");
       const vtkIdType cell[3] = {base + t[0], base + t[1], base + t[2]};
       triangles->InsertNextCell(3, cell);
       ids->InsertNextValue(static_cast<std::int32_t>(s));
@@ -273,8 +270,7 @@ std::int64_t step_of(const std::string& file, const char* stream) {
   const std::string prefix = std::string(stream) + "_";
   if (!file.starts_with(prefix)) return -1;
   std::int64_t step = -1;
-  const auto [end, ec] =
-      std::from_chars(file.data() + prefix.size(), file.data() + file.size(), step);
+  const auto [end, ec] = std::from_chars(file.data() + prefix.size(), file.data() + file.size(), step);
   return ec == std::errc{} && (*end == '.' || *end == '_') ? step : -1;
 }
 
@@ -299,15 +295,14 @@ void write_entries(const fs::path& pvd, const std::vector<std::string>& entries)
 }
 
 /// Adds (or replaces, when a resumed run writes a step again) the entry of `file`.
-void add_to_collection(const fs::path& dir, const char* stream, double time,
-                       const std::string& file) {
+void add_to_collection(const fs::path& dir, const char* stream, double time, const std::string& file) {
   const fs::path pvd = collection_path(dir, stream);
   std::vector<std::string> entries = read_entries(pvd);
   std::erase_if(entries, [&](const std::string& e) { return attribute(e, "file") == file; });
   char timestep[40];
   std::snprintf(timestep, sizeof timestep, "%.12g", time);
-  entries.push_back("<DataSet timestep=\"" + std::string(timestep) +
-                    "\" group=\"\" part=\"0\" file=\"" + file + "\"/>");
+  entries.push_back("<DataSet timestep=\"" + std::string(timestep) + "\" group=\"\" part=\"0\" file=\"" +
+                    file + "\"/>");
   write_entries(pvd, entries);
 }
 
@@ -356,8 +351,7 @@ void VtkOutput::write_particles(std::int64_t step, double time, ParticleStore& p
   throw_if_any(comm_, failure, "rank 0 could not write the summary of " + stem_name);
 }
 
-void VtkOutput::write_surfaces(std::int64_t step, double time,
-                               const std::vector<SurfaceMesh>& surfaces) {
+void VtkOutput::write_surfaces(std::int64_t step, double time, const std::vector<SurfaceMesh>& surfaces) {
   if (!comm_.root()) return;
   const std::string file = stem(kSurfaceStream, step) + ".vtp";
   write_polydata(surface_polydata(surfaces), dir_ / file);

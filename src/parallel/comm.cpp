@@ -54,10 +54,11 @@ bool Comm::any(bool v) const {
 }
 void Comm::barrier() const { MPI_Barrier(comm_); }
 
-std::vector<std::vector<std::byte>> Comm::all_to_all(
-    const std::vector<std::vector<std::byte>>& bytes) const {
+std::vector<std::vector<std::byte>> Comm::all_to_all(const std::vector<std::vector<std::byte>>& bytes) const {
   std::vector<long long> send_counts(static_cast<std::size_t>(size_)), recv_counts(send_counts.size());
-  for (int r = 0; r < size_; ++r) send_counts[static_cast<std::size_t>(r)] = static_cast<long long>(bytes[static_cast<std::size_t>(r)].size());
+  for (int r = 0; r < size_; ++r)
+    send_counts[static_cast<std::size_t>(r)] =
+        static_cast<long long>(bytes[static_cast<std::size_t>(r)].size());
   MPI_Alltoall(send_counts.data(), 1, MPI_LONG_LONG, recv_counts.data(), 1, MPI_LONG_LONG, comm_);
   std::vector<std::vector<std::byte>> out(static_cast<std::size_t>(size_));
   std::vector<MPI_Request> reqs;

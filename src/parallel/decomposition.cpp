@@ -53,8 +53,7 @@ void Decomposition::bin_owned(ParticleStore& p) {
   }
 }
 
-std::vector<std::int64_t> Decomposition::block_weights(const ParticleStore& p,
-                                                       std::int64_t per_particle,
+std::vector<std::int64_t> Decomposition::block_weights(const ParticleStore& p, std::int64_t per_particle,
                                                        const std::vector<std::int64_t>& extra) const {
   std::vector<std::int64_t> w(static_cast<std::size_t>(map_.n_blocks()), 0);
   const BinGrid& g = grid();
@@ -101,11 +100,17 @@ void Decomposition::build_bin_targets() {
             bool inside = true;
             for (int d = 0; d < 3; ++d) {
               if (nb[d] < 0) {
-                if (!periodic[d]) { inside = false; break; }
+                if (!periodic[d]) {
+                  inside = false;
+                  break;
+                }
                 nb[d] += dims[d];
                 shift[d] = 1;  // the neighbor across lo sees this bin beyond hi
               } else if (nb[d] >= dims[d]) {
-                if (!periodic[d]) { inside = false; break; }
+                if (!periodic[d]) {
+                  inside = false;
+                  break;
+                }
                 nb[d] -= dims[d];
                 shift[d] = -1;
               }
@@ -130,8 +135,7 @@ void Decomposition::build_bin_targets() {
     target_start_[static_cast<std::size_t>(b) + 1] = static_cast<std::uint32_t>(targets_.size());
   }
   std::sort(neighbor_ranks_.begin(), neighbor_ranks_.end());
-  neighbor_ranks_.erase(std::unique(neighbor_ranks_.begin(), neighbor_ranks_.end()),
-                        neighbor_ranks_.end());
+  neighbor_ranks_.erase(std::unique(neighbor_ranks_.begin(), neighbor_ranks_.end()), neighbor_ranks_.end());
 }
 
 MigrationStats Decomposition::migrate(ParticleStore& p, HistoryRecords& pair_hist,
@@ -270,8 +274,8 @@ void Decomposition::build_ghosts(ParticleStore& p) {
   for (std::size_t l = 0; l < nl; ++l) {
     recv_buf[l].resize(recv_count[l] * bytes);
     reqs.emplace_back();
-    MPI_Irecv(recv_buf[l].data(), static_cast<int>(recv_buf[l].size()), MPI_BYTE, halo_.links[l].rank,
-              22, comm_.raw(), &reqs.back());
+    MPI_Irecv(recv_buf[l].data(), static_cast<int>(recv_buf[l].size()), MPI_BYTE, halo_.links[l].rank, 22,
+              comm_.raw(), &reqs.back());
   }
   for (std::size_t l = 0; l < nl; ++l) {
     pack_particles(p, halo_.links[l].send, kGhostBuild, packed);
@@ -279,8 +283,8 @@ void Decomposition::build_ghosts(ParticleStore& p) {
     const auto* s = reinterpret_cast<const std::byte*>(link_shift[l].data());
     send_buf[l].insert(send_buf[l].end(), s, s + link_shift[l].size() * sizeof(Int3));
     reqs.emplace_back();
-    MPI_Isend(send_buf[l].data(), static_cast<int>(send_buf[l].size()), MPI_BYTE, halo_.links[l].rank,
-              22, comm_.raw(), &reqs.back());
+    MPI_Isend(send_buf[l].data(), static_cast<int>(send_buf[l].size()), MPI_BYTE, halo_.links[l].rank, 22,
+              comm_.raw(), &reqs.back());
   }
   MPI_Waitall(static_cast<int>(reqs.size()), reqs.data(), MPI_STATUSES_IGNORE);
 

@@ -27,7 +27,10 @@ void OwnerMap::block_graph(std::vector<std::int64_t>& xadj, std::vector<std::int
               bool ok = true;
               for (int d = 0; d < 3; ++d) {
                 if (c[d] < 0 || c[d] >= bd[d]) {
-                  if (!periodic[d]) { ok = false; break; }
+                  if (!periodic[d]) {
+                    ok = false;
+                    break;
+                  }
                   c[d] = (c[d] + bd[d]) % bd[d];
                 }
               }

@@ -9,22 +9,21 @@
 
 namespace kerf {
 
-std::vector<int> partition_blocks(const OwnerMap& map, const std::vector<std::int64_t>& weight,
-                                  int n_parts) {
+std::vector<int> partition_blocks(const OwnerMap& map, const std::vector<std::int64_t>& weight, int n_parts) {
   const int n = map.n_blocks();
   std::vector<int> owner(static_cast<std::size_t>(n), 0);
   if (n_parts <= 1) return owner;
   if (n < n_parts)
     throw InputError("parallel.block_bins", "the box has " + std::to_string(n) +
-                                                " blocks of bins, fewer than the " +
-                                                std::to_string(n_parts) +
+                                                " blocks of bins, fewer than the " + std::to_string(n_parts) +
                                                 " ranks: use smaller blocks or fewer ranks");
   std::vector<std::int64_t> xadj64, adj64;
   map.block_graph(xadj64, adj64);
   std::vector<idx_t> xadj(xadj64.begin(), xadj64.end()), adjncy(adj64.begin(), adj64.end());
   // Empty blocks still cost a little (bins to scan), so METIS never sees zero weights.
   std::vector<idx_t> vwgt(static_cast<std::size_t>(n));
-  for (int b = 0; b < n; ++b) vwgt[static_cast<std::size_t>(b)] = static_cast<idx_t>(1 + weight[static_cast<std::size_t>(b)]);
+  for (int b = 0; b < n; ++b)
+    vwgt[static_cast<std::size_t>(b)] = static_cast<idx_t>(1 + weight[static_cast<std::size_t>(b)]);
   idx_t nvtxs = n, ncon = 1, nparts = n_parts, objval = 0;
   std::vector<idx_t> part(static_cast<std::size_t>(n));
   idx_t options[METIS_NOPTIONS];
@@ -32,16 +31,17 @@ std::vector<int> partition_blocks(const OwnerMap& map, const std::vector<std::in
   options[METIS_OPTION_CONTIG] = 1;
   options[METIS_OPTION_SEED] = 1;
   options[METIS_OPTION_UFACTOR] = 20;
-  int status = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr,
-                                   nullptr, &nparts, nullptr, nullptr, options, &objval, part.data());
+  int status = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, nullptr,
+                                   &nparts, nullptr, nullptr, options, &objval, part.data());
   if (status != METIS_OK) {
     // Contiguity cannot always be met (e.g. a disconnected block graph); retry without.
     options[METIS_OPTION_CONTIG] = 0;
-    status = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr,
-                                 nullptr, &nparts, nullptr, nullptr, options, &objval, part.data());
+    status = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, nullptr,
+                                 &nparts, nullptr, nullptr, options, &objval, part.data());
   }
   if (status != METIS_OK) throw Error("METIS_PartGraphKway failed with status " + std::to_string(status));
-  for (int b = 0; b < n; ++b) owner[static_cast<std::size_t>(b)] = static_cast<int>(part[static_cast<std::size_t>(b)]);
+  for (int b = 0; b < n; ++b)
+    owner[static_cast<std::size_t>(b)] = static_cast<int>(part[static_cast<std::size_t>(b)]);
   return owner;
 }
 

@@ -36,8 +36,7 @@ void verlet_second_half(ParticleStore& p, double dt, const Vec3& gravity) {
 double kinetic_energy(const ParticleStore& p) {
   double e = 0.0;
   for (std::size_t i = 0; i < p.n_owned(); ++i)
-    e += 0.5 * p.mass[i] * p.v[i].squaredNorm() +
-         0.5 / p.inv_inertia[i] * p.omega[i].squaredNorm();
+    e += 0.5 * p.mass[i] * p.v[i].squaredNorm() + 0.5 / p.inv_inertia[i] * p.omega[i].squaredNorm();
   return e;
 }
 

@@ -41,8 +41,8 @@ void unpack_particles(ParticleStore& p, std::span<const std::uint32_t> slots, un
   });
 }
 
-void copy_particles(ParticleStore& p, std::span<const std::uint32_t> src,
-                    std::span<const std::uint32_t> dst, unsigned mask) {
+void copy_particles(ParticleStore& p, std::span<const std::uint32_t> src, std::span<const std::uint32_t> dst,
+                    unsigned mask) {
   p.for_each_field([&](const FieldInfo& info, auto& column) {
     if (!(info.flags & mask)) return;
     for (std::size_t k = 0; k < src.size(); ++k) column[dst[k]] = column[src[k]];
@@ -50,7 +50,9 @@ void copy_particles(ParticleStore& p, std::span<const std::uint32_t> src,
 }
 
 void ByteReader::take(void* dst, std::size_t bytes) {
-  if (pos_ + bytes > size_) throw Error("truncated message: wanted " + std::to_string(bytes) + " bytes at " + std::to_string(pos_) + " of " + std::to_string(size_));
+  if (pos_ + bytes > size_)
+    throw Error("truncated message: wanted " + std::to_string(bytes) + " bytes at " + std::to_string(pos_) +
+                " of " + std::to_string(size_));
   std::memcpy(dst, data_ + pos_, bytes);
   pos_ += bytes;
 }

@@ -13,8 +13,8 @@ void ParticleStore::reserve(std::size_t n) {
   for_each_field([n](const FieldInfo&, auto& column) { column.reserve(n); });
 }
 
-std::size_t ParticleStore::add_owned(std::int64_t id, std::int32_t mat, double r, double m,
-                                     const Vec3& pos, const Vec3& vel, const Vec3& w) {
+std::size_t ParticleStore::add_owned(std::int64_t id, std::int32_t mat, double r, double m, const Vec3& pos,
+                                     const Vec3& vel, const Vec3& w) {
   const std::size_t i = n_owned_;
   resize(i + 1);
   gid[i] = id;
@@ -62,9 +62,8 @@ void ParticleStore::copy_entry(std::size_t from, std::size_t to) {
 
 std::size_t ParticleStore::bytes_allocated() const {
   std::size_t bytes = 0;
-  const_cast<ParticleStore*>(this)->for_each_field([&bytes](const FieldInfo&, auto& column) {
-    bytes += column.capacity() * sizeof(column[0]);
-  });
+  const_cast<ParticleStore*>(this)->for_each_field(
+      [&bytes](const FieldInfo&, auto& column) { bytes += column.capacity() * sizeof(column[0]); });
   return bytes;
 }
 

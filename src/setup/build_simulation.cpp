@@ -28,7 +28,8 @@ int material_id(const Simulation& sim, const DeckView& view, const std::string& 
   const int id = sim.materials.id(name);
   if (id >= 0) return id;
   std::string msg = "unknown material '" + name + "'";
-  if (auto hint = schema::closest(name, sim.materials.names())) msg += "; did you mean '" + *hint + "'?";
+  if (auto hint = schema::closest(name, sim.materials.names()))
+    msg += "; did you mean '" + *hint + "'?";
   else {
     msg += "; defined materials:";
     for (const auto& n : sim.materials.names()) msg += " " + n;
@@ -62,7 +63,9 @@ void configure_materials(const DeckView& root, Simulation& sim) {
     const auto names = pair.strings("materials");
     for (int k = 0; k < 2; ++k) {
       const int id = sim.materials.id(names[static_cast<std::size_t>(k)]);
-      if (id < 0) throw InputError(pair.key_path("materials"), "unknown material '" + names[static_cast<std::size_t>(k)] + "'");
+      if (id < 0)
+        throw InputError(pair.key_path("materials"),
+                         "unknown material '" + names[static_cast<std::size_t>(k)] + "'");
       (k == 0 ? o.material_a : o.material_b) = id;
     }
     if (pair.has("restitution")) o.restitution = pair.real("restitution");
@@ -138,8 +141,9 @@ void configure_tools(const DeckView& root, Simulation& sim) {
   for (std::size_t a = 0; a < sim.surfaces.size(); ++a)
     for (std::size_t b = a + 1; b < sim.surfaces.size(); ++b)
       if (sim.surfaces[a]->name() == sim.surfaces[b]->name())
-        throw InputError(sim.surfaces[b]->key_path(),
-                         "name '" + sim.surfaces[b]->name() + "' is already used by " + sim.surfaces[a]->key_path());
+        throw InputError(
+            sim.surfaces[b]->key_path(),
+            "name '" + sim.surfaces[b]->name() + "' is already used by " + sim.surfaces[a]->key_path());
 }
 
 }  // namespace
@@ -163,7 +167,8 @@ void configure_simulation(const Deck& deck, const Comm& comm, Simulation& sim) {
 
   const DeckView contact = root.sub("contact");
   sim.model = contact_model_from_name(contact.str("model"));
-  sim.history_stride = dispatch_contact_model(sim.model, [](auto law) { return decltype(law)::kHistorySize; });
+  sim.history_stride =
+      dispatch_contact_model(sim.model, [](auto law) { return decltype(law)::kHistorySize; });
   sim.skin = contact.real("skin");
 
   configure_materials(root, sim);
@@ -228,7 +233,8 @@ void load_particles_from_file(const Deck& deck, Simulation& sim) {
     sim.n_global = n;
     sim.next_gid = n;
     if (sim.comm.root()) assign_spatial_ids(spheres, sim.box);
-    for (const auto& s : spheres) sim.particles.add_owned(s.gid, mat, s.radius, 1.0, s.x, s.has_velocity ? s.v : v0);
+    for (const auto& s : spheres)
+      sim.particles.add_owned(s.gid, mat, s.radius, 1.0, s.x, s.has_velocity ? s.v : v0);
   }
   derive_particle_masses(sim);
   // Every particle must start inside the box (a periodic axis wraps it in).
@@ -285,9 +291,12 @@ void finalize_particle_dependent(const Deck& deck, Simulation& sim) {
     double t_min = INFINITY;
     for (std::size_t i = 0; i < p.n_owned(); ++i) {
       const int m = p.material[i];
-      const double t = Law::reference_time(sim.materials[m], p.radius[i], p.mass[i],
-                                           max_kn[static_cast<std::size_t>(m)]);
-      if (t < t_min) { t_min = t; r_crit = p.radius[i]; }
+      const double t =
+          Law::reference_time(sim.materials[m], p.radius[i], p.mass[i], max_kn[static_cast<std::size_t>(m)]);
+      if (t < t_min) {
+        t_min = t;
+        r_crit = p.radius[i];
+      }
     }
     ts.reference_time = sim.comm.min(t_min);
     r_crit = sim.comm.max(t_min == ts.reference_time ? r_crit : 0.0);
@@ -306,9 +315,8 @@ void finalize_particle_dependent(const Deck& deck, Simulation& sim) {
   ts.fraction = ts.dt / ts.reference_time;
   if (ts.fraction > ts.max_fraction) {
     const std::string what = "dt = " + fmt(ts.dt) + " s is " + fmt(ts.fraction) + " of the " +
-                             ts.reference_name + " (" + fmt(ts.reference_time) +
-                             " s, particle radius " + fmt(r_crit) +
-                             " m); the stable limit is " + fmt(ts.max_fraction);
+                             ts.reference_name + " (" + fmt(ts.reference_time) + " s, particle radius " +
+                             fmt(r_crit) + " m); the stable limit is " + fmt(ts.max_fraction);
     if (!time.flag("allow_unstable_dt"))
       throw InputError(time.key_path(dt > 0.0 ? "dt" : "dt_fraction"),
                        what + " (set time.allow_unstable_dt: true to run anyway)");
@@ -347,10 +355,11 @@ void check_initial_overlaps(Simulation& sim) {
   gid = sim.comm.max(gid);
   surf = sim.comm.max(surf);
   const Surface& s = *sim.surfaces[static_cast<std::size_t>(surf)];
-  throw InputError(s.key_path(), "'" + s.name() + "' overlaps particle " + std::to_string(gid) +
-                                     " by " + fmt(global) +
+  throw InputError(s.key_path(), "'" + s.name() + "' overlaps particle " + std::to_string(gid) + " by " +
+                                     fmt(global) +
                                      " of its radius at the start; the limit is "
-                                     "guards.initial_overlap = " + fmt(sim.guards.initial_overlap));
+                                     "guards.initial_overlap = " +
+                                     fmt(sim.guards.initial_overlap));
 }
 
 std::int64_t requested_steps(const Deck& deck, double dt) {

@@ -19,58 +19,101 @@ std::vector<std::string> contact_model_names() {
 }
 
 void declare_domain(Section& root) {
-  Section& d = root.record("domain", "The simulation box. Particles that leave it across a "
-                                     "non-periodic face are removed (and counted).");
+  Section& d = root.record("domain",
+                           "The simulation box. Particles that leave it across a "
+                           "non-periodic face are removed (and counted).");
   d.required = true;
   d.param("lo", Type::Vec3).unit_("m").required_().doc_("lower corner");
   d.param("hi", Type::Vec3).unit_("m").required_().doc_("upper corner (each component > lo)");
-  d.param("periodic", Type::Bool3).default_("[false, false, false]")
+  d.param("periodic", Type::Bool3)
+      .default_("[false, false, false]")
       .doc_("periodic axes x, y, z (a periodic axis needs at least 3 interaction ranges)");
 }
 
 void declare_time(Section& root) {
   Section& t = root.record("time", "Time stepping (velocity Verlet).");
-  t.param("dt", Type::Real).unit_("s").default_("0").non_negative()
+  t.param("dt", Type::Real)
+      .unit_("s")
+      .default_("0")
+      .non_negative()
       .doc_("time step; 0 = dt_fraction times the critical time of the contact law");
-  t.param("dt_fraction", Type::Real).unit_("-").default_("0").min_(0.0).max_(1.0)
-      .doc_("time step as a fraction of the law's critical time when dt = 0; 0 = the law's "
-            "default (hertz_mindlin 0.2 of the Rayleigh time, linear 0.1 of sqrt(m/k))");
-  t.param("allow_unstable_dt", Type::Bool).default_("false")
-      .doc_("run even if dt exceeds the law's stable fraction (hertz_mindlin 0.3, linear 0.2); "
-            "a warning is printed");
-  t.param("steps", Type::Int).unit_("-").default_("0").non_negative()
+  t.param("dt_fraction", Type::Real)
+      .unit_("-")
+      .default_("0")
+      .min_(0.0)
+      .max_(1.0)
+      .doc_(
+          "time step as a fraction of the law's critical time when dt = 0; 0 = the law's "
+          "default (hertz_mindlin 0.2 of the Rayleigh time, linear 0.1 of sqrt(m/k))");
+  t.param("allow_unstable_dt", Type::Bool)
+      .default_("false")
+      .doc_(
+          "run even if dt exceeds the law's stable fraction (hertz_mindlin 0.3, linear 0.2); "
+          "a warning is printed");
+  t.param("steps", Type::Int)
+      .unit_("-")
+      .default_("0")
+      .non_negative()
       .doc_("number of steps to run (set steps or duration)");
-  t.param("duration", Type::Real).unit_("s").default_("0").non_negative()
+  t.param("duration", Type::Real)
+      .unit_("s")
+      .default_("0")
+      .non_negative()
       .doc_("simulated time to run; steps = ceil(duration / dt)");
 }
 
 void declare_materials(Section& root) {
   Section& m = root.named_map("materials", "Named materials of particles, walls and tools.");
   m.param("density", Type::Real).unit_("kg/m^3").required_().positive().doc_("solid density");
-  m.param("youngs_modulus", Type::Real).unit_("Pa").default_("0").non_negative()
+  m.param("youngs_modulus", Type::Real)
+      .unit_("Pa")
+      .default_("0")
+      .non_negative()
       .doc_("Young's modulus (hertz_mindlin needs it > 0)");
-  m.param("poisson_ratio", Type::Real).unit_("-").default_("0.3").min_(-1.0, true).max_(0.5, true)
+  m.param("poisson_ratio", Type::Real)
+      .unit_("-")
+      .default_("0.3")
+      .min_(-1.0, true)
+      .max_(0.5, true)
       .doc_("Poisson's ratio");
-  m.param("restitution", Type::Real).unit_("-").default_("0.5").min_(0.0, true).max_(1.0)
+  m.param("restitution", Type::Real)
+      .unit_("-")
+      .default_("0.5")
+      .min_(0.0, true)
+      .max_(1.0)
       .doc_("normal coefficient of restitution");
-  m.param("friction", Type::Real).unit_("-").default_("0.5").non_negative()
+  m.param("friction", Type::Real)
+      .unit_("-")
+      .default_("0.5")
+      .non_negative()
       .doc_("Coulomb friction coefficient");
-  m.param("normal_stiffness", Type::Real).unit_("N/m").default_("0").non_negative()
+  m.param("normal_stiffness", Type::Real)
+      .unit_("N/m")
+      .default_("0")
+      .non_negative()
       .doc_("linear law: normal spring stiffness (the linear law needs it > 0)");
-  m.param("tangential_stiffness", Type::Real).unit_("N/m").default_("0").non_negative()
+  m.param("tangential_stiffness", Type::Real)
+      .unit_("N/m")
+      .default_("0")
+      .non_negative()
       .doc_("linear law: tangential spring stiffness; 0 = 2/7 of normal_stiffness");
 }
 
 void declare_contact(Section& root) {
   Section& c = root.record("contact", "Contact law and neighbor search.");
-  c.param("model", Type::Choice).choices_(contact_model_names()).default_("hertz_mindlin")
+  c.param("model", Type::Choice)
+      .choices_(contact_model_names())
+      .default_("hertz_mindlin")
       .doc_("contact law for particle-particle and particle-surface contacts");
-  c.param("skin", Type::Real).unit_("m").default_("0").non_negative()
-      .doc_("Verlet skin; lists are rebuilt when anything moved more than skin/2; 0 = 0.1 "
-            "times the mean particle diameter");
+  c.param("skin", Type::Real)
+      .unit_("m")
+      .default_("0")
+      .non_negative()
+      .doc_(
+          "Verlet skin; lists are rebuilt when anything moved more than skin/2; 0 = 0.1 "
+          "times the mean particle diameter");
   Section& pair = c.list("pairs", "Per material pair overrides of the mixing rules.");
-  pair.param("materials", Type::StringList).length_(2).required_()
-      .doc_("the two material names");
+  pair.param("materials", Type::StringList).length_(2).required_().doc_("the two material names");
   pair.param("restitution", Type::Real).unit_("-").min_(0.0, true).max_(1.0).doc_("restitution");
   pair.param("friction", Type::Real).unit_("-").non_negative().doc_("friction coefficient");
   pair.param("normal_stiffness", Type::Real).unit_("N/m").positive().doc_("linear law k_n");
@@ -78,10 +121,13 @@ void declare_contact(Section& root) {
 }
 
 void declare_particles(Section& root) {
-  Section& p = root.record("particles", "Initial particles: from a file, or generated and "
-                                        "settled (then saved to OUT/bed.h5 for reuse).");
+  Section& p = root.record("particles",
+                           "Initial particles: from a file, or generated and "
+                           "settled (then saved to OUT/bed.h5 for reuse).");
   p.required = true;
-  p.param("source", Type::Choice).choices_({"file", "generate"}).default_("file")
+  p.param("source", Type::Choice)
+      .choices_({"file", "generate"})
+      .default_("file")
       .doc_("where the particles come from");
   p.param("file", Type::Path)
       .doc_("CSV with header x,y,z,radius (one sphere per line) or a kerf HDF5 bed/checkpoint");
@@ -89,24 +135,41 @@ void declare_particles(Section& root) {
   p.param("velocity", Type::Vec3).unit_("m/s").default_("[0, 0, 0]").doc_("initial velocity");
   // Required when source is generate: checked by the sample preparation, not here.
   Section& g = p.record("generate", "Sample preparation (source: generate).");
-  g.param("method", Type::Choice).choices_({"growth", "pour"}).default_("growth")
-      .doc_("growth: place the particle count of the target porosity at random and grow "
-            "their radii to size, then settle; pour: random insertion at the given "
-            "porosity in the region, then settle under gravity");
+  g.param("method", Type::Choice)
+      .choices_({"growth"})
+      .default_("growth")
+      .doc_(
+          "growth: place the particle count of the target porosity at random in a "
+          "stretched region, grow their radii to size, compact and settle under gravity "
+          "(doc/physics.md \"Sample preparation\")");
   g.param("region_lo", Type::Vec3).unit_("m").doc_("lower corner of the bed (required)");
   g.param("region_hi", Type::Vec3).unit_("m").doc_("upper corner of the bed (required)");
   g.param("radius_min", Type::Real).unit_("m").positive().doc_("smallest radius (required)");
-  g.param("radius_max", Type::Real).unit_("m").positive()
+  g.param("radius_max", Type::Real)
+      .unit_("m")
+      .positive()
       .doc_("largest radius (>= radius_min); radii are uniform in between");
-  g.param("porosity", Type::Real).unit_("-").default_("0.4").min_(0.0, true).max_(1.0, true)
+  g.param("porosity", Type::Real)
+      .unit_("-")
+      .default_("0.4")
+      .min_(0.0, true)
+      .max_(1.0, true)
       .doc_("target porosity of the region (sets the particle count)");
   g.param("seed", Type::Int).default_("1").non_negative().doc_("random seed");
-  g.param("settle_time", Type::Real).unit_("s").default_("0.05").non_negative()
+  g.param("settle_time", Type::Real)
+      .unit_("s")
+      .default_("0.05")
+      .non_negative()
       .doc_("simulated settling time under gravity after placement");
-  g.param("growth_friction", Type::Real).unit_("-").default_("0").non_negative()
-      .doc_("friction while the radii grow (less gives a denser bed); settling uses the "
-            "material's friction");
-  g.param("reuse", Type::Bool).default_("true")
+  g.param("growth_friction", Type::Real)
+      .unit_("-")
+      .default_("0")
+      .non_negative()
+      .doc_(
+          "friction while the radii grow (less gives a denser bed); settling uses the "
+          "material's friction");
+  g.param("reuse", Type::Bool)
+      .default_("true")
       .doc_("reuse OUT/bed.h5 if it was generated with the same settings");
 }
 
@@ -122,7 +185,8 @@ void declare_walls(Section& root) {
   box.param("name", Type::String).default_("box").doc_("prefix of the face names (<name>_x0 ...)");
   box.param("lo", Type::Vec3).unit_("m").required_().doc_("lower corner");
   box.param("hi", Type::Vec3).unit_("m").required_().doc_("upper corner");
-  box.param("open", Type::StringList).default_("[z1]")
+  box.param("open", Type::StringList)
+      .default_("[z1]")
       .doc_("faces left open, out of x0 x1 y0 y1 z0 z1 (default: open top)");
   box.param("material", Type::String).required_().doc_("material name");
 }
@@ -131,12 +195,18 @@ void declare_tools(Section& root) {
   Section& t = root.variant_list("tools", "type", "Rigid tools with prescribed motion.");
   Section& blade = t.variant("blade", "a rectangular cutting blade (closed cuboid plate)");
   blade.param("name", Type::String).default_("blade").doc_("name in series.csv");
-  blade.param("edge", Type::Vec3).unit_("m").required_()
+  blade.param("edge", Type::Vec3)
+      .unit_("m")
+      .required_()
       .doc_("midpoint of the cutting edge (lower edge of the working face) at t = 0");
   blade.param("width", Type::Real).unit_("m").required_().positive().doc_("width along y");
   blade.param("height", Type::Real).unit_("m").required_().positive().doc_("length up the face");
   blade.param("thickness", Type::Real).unit_("m").default_("0.001").positive().doc_("plate thickness");
-  blade.param("angle", Type::Real).unit_("deg").default_("60").min_(0.0, true).max_(180.0, true)
+  blade.param("angle", Type::Real)
+      .unit_("deg")
+      .default_("60")
+      .min_(0.0, true)
+      .max_(180.0, true)
       .doc_("blade angle from the horizontal; the working face looks along +x");
   blade.param("velocity", Type::Vec3).unit_("m/s").default_("[1, 0, 0]").doc_("prescribed velocity");
   blade.param("material", Type::String).required_().doc_("material name");
@@ -144,41 +214,72 @@ void declare_tools(Section& root) {
 
 void declare_output(Section& root) {
   Section& o = root.record("output", "What is written to the output folder and how often.");
-  o.param("series_interval", Type::Int).unit_("steps").default_("100").min_(1)
+  o.param("series_interval", Type::Int)
+      .unit_("steps")
+      .default_("100")
+      .min_(1)
       .doc_("rows of series.csv (forces are means over the interval)");
-  o.param("vtk_interval", Type::Int).unit_("steps").default_("0").non_negative()
+  o.param("vtk_interval", Type::Int)
+      .unit_("steps")
+      .default_("0")
+      .non_negative()
       .doc_("VTK particle and surface files; 0 = off");
-  o.param("checkpoint_interval", Type::Int).unit_("steps").default_("0").non_negative()
+  o.param("checkpoint_interval", Type::Int)
+      .unit_("steps")
+      .default_("0")
+      .non_negative()
       .doc_("HDF5 checkpoints; 0 = only at the end");
   o.param("checkpoint_keep", Type::Int).default_("2").min_(1).doc_("checkpoints kept on disk");
-  o.param("progress_seconds", Type::Real).unit_("s").default_("5").non_negative()
+  o.param("progress_seconds", Type::Real)
+      .unit_("s")
+      .default_("5")
+      .non_negative()
       .doc_("wall time between progress lines; 0 = off");
 }
 
 void declare_guards(Section& root) {
   Section& g = root.record("guards", "Limits that stop a run with a diagnostic.");
-  g.param("max_overlap", Type::Real).unit_("-").default_("0.1").positive().max_(1.0)
+  g.param("max_overlap", Type::Real)
+      .unit_("-")
+      .default_("0.1")
+      .positive()
+      .max_(1.0)
       .doc_("largest overlap / smaller radius of a contact during the run");
-  g.param("initial_overlap", Type::Real).unit_("-").default_("0.05").non_negative().max_(1.0)
+  g.param("initial_overlap", Type::Real)
+      .unit_("-")
+      .default_("0.05")
+      .non_negative()
+      .max_(1.0)
       .doc_("largest overlap / radius of a particle with a wall or tool at the start");
-  g.param("max_speed", Type::Real).unit_("m/s").default_("0").non_negative()
+  g.param("max_speed", Type::Real)
+      .unit_("m/s")
+      .default_("0")
+      .non_negative()
       .doc_("largest particle speed; 0 = 20 x max(1 m/s, tool speeds, sqrt(2 g H))");
 }
 
 void declare_parallel(Section& root) {
   Section& p = root.record("parallel", "Domain decomposition.");
-  p.param("block_bins", Type::Int).default_("2").min_(1)
+  p.param("block_bins", Type::Int)
+      .default_("2")
+      .min_(1)
       .doc_("bins per block edge; blocks are the units METIS assigns to ranks");
-  p.param("rebalance_threshold", Type::Real).unit_("-").default_("1.25").min_(1.0)
+  p.param("rebalance_threshold", Type::Real)
+      .unit_("-")
+      .default_("1.25")
+      .min_(1.0)
       .doc_("repartition when max/mean rank compute time exceeds this");
-  p.param("rebalance_interval", Type::Int).unit_("steps").default_("2000").min_(1)
+  p.param("rebalance_interval", Type::Int)
+      .unit_("steps")
+      .default_("2000")
+      .min_(1)
       .doc_("steps between load-balance checks");
 }
 
 Section build() {
   Section root;
   root.doc = "A kerf run deck (YAML, SI units).";
-  root.param("name", Type::String).doc_("case name (default: the deck file name)");
+  root.param("name", Type::String).doc_("case name (default: the name of the deck's folder)");
   root.param("gravity", Type::Vec3).unit_("m/s^2").default_("[0, 0, -9.81]").doc_("gravity");
   declare_domain(root);
   declare_time(root);

@@ -48,7 +48,9 @@ std::vector<SphereRecord> read_sphere_csv(const std::filesystem::path& file, con
   for (int k = 0; k < 4; ++k) {
     const auto it = std::find(header.begin(), header.end(), names[k]);
     if (it == header.end())
-      throw InputError(key_path, "'" + file.string() + "' line 1: the header needs columns x, y, z, radius (got '" + line + "')");
+      throw InputError(
+          key_path,
+          "'" + file.string() + "' line 1: the header needs columns x, y, z, radius (got '" + line + "')");
     col[k] = static_cast<int>(it - header.begin());
   }
   int vcol[3] = {-1, -1, -1};
@@ -71,12 +73,12 @@ std::vector<SphereRecord> read_sphere_csv(const std::filesystem::path& file, con
       const std::string& txt = c < cells.size() ? cells[c] : std::string();
       const auto res = std::from_chars(txt.data(), txt.data() + txt.size(), v[k]);
       if (txt.empty() || res.ec != std::errc() || res.ptr != txt.data() + txt.size())
-        throw InputError(key_path, "'" + file.string() + "' line " + std::to_string(line_no) +
-                                       ": column " + names[k] + " is not a number ('" + txt + "')");
+        throw InputError(key_path, "'" + file.string() + "' line " + std::to_string(line_no) + ": column " +
+                                       names[k] + " is not a number ('" + txt + "')");
     }
     if (!(v[3] > 0.0))
-      throw InputError(key_path, "'" + file.string() + "' line " + std::to_string(line_no) +
-                                     ": radius " + cells[static_cast<std::size_t>(col[3])] + " must be > 0 [m]");
+      throw InputError(key_path, "'" + file.string() + "' line " + std::to_string(line_no) + ": radius " +
+                                     cells[static_cast<std::size_t>(col[3])] + " must be > 0 [m]");
     SphereRecord rec{Vec3(v[0], v[1], v[2]), v[3], -1, Vec3::Zero(), false};
     if (vcol[0] >= 0) {
       for (int k = 0; k < 3; ++k) {
@@ -84,8 +86,8 @@ std::vector<SphereRecord> read_sphere_csv(const std::filesystem::path& file, con
         const std::string& txt = c < cells.size() ? cells[c] : std::string();
         const auto res = std::from_chars(txt.data(), txt.data() + txt.size(), rec.v[k]);
         if (txt.empty() || res.ec != std::errc() || res.ptr != txt.data() + txt.size())
-          throw InputError(key_path, "'" + file.string() + "' line " + std::to_string(line_no) +
-                                         ": column " + vnames[k] + " is not a number ('" + txt + "')");
+          throw InputError(key_path, "'" + file.string() + "' line " + std::to_string(line_no) + ": column " +
+                                         vnames[k] + " is not a number ('" + txt + "')");
       }
       rec.has_velocity = true;
     }

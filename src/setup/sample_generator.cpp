@@ -44,7 +44,10 @@ std::vector<SphereRecord> place_spheres(const GenerateSpec& spec, double scale, 
     Vec3 x;
     bool fits = true;
     for (int d = 0; d < 3; ++d) {
-      if (len[d] <= 2.0 * rs) { fits = false; break; }
+      if (len[d] <= 2.0 * rs) {
+        fits = false;
+        break;
+      }
       x[d] = spec.lo[d] + rs + (len[d] - 2.0 * rs) * unit(rng);
     }
     if (!fits) continue;
@@ -57,7 +60,10 @@ std::vector<SphereRecord> place_spheres(const GenerateSpec& spec, double scale, 
           for (auto it = range.first; it != range.second; ++it) {
             const SphereRecord& o = out[it->second];
             const double reach = rs + scale * o.radius;
-            if ((o.x - x).squaredNorm() < reach * reach) { fits = false; break; }
+            if ((o.x - x).squaredNorm() < reach * reach) {
+              fits = false;
+              break;
+            }
           }
         }
     if (!fits) continue;

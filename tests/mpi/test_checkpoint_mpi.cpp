@@ -222,8 +222,7 @@ class CheckpointMpi : public ::testing::Test {
     std::vector<char> name;
     if (comm_.root()) {
       const std::string text =
-          (fs::temp_directory_path() / ("kerf_test_ckpt_mpi_" + std::to_string(::getpid())))
-              .string();
+          (fs::temp_directory_path() / ("kerf_test_ckpt_mpi_" + std::to_string(::getpid()))).string();
       name.assign(text.begin(), text.end());
     }
     comm_.broadcast(name);
@@ -273,8 +272,7 @@ TEST(CheckpointOtherRankCount, WriteForRestart) {
   const Comm comm(MPI_COMM_WORLD);
   if (comm.root()) fs::create_directories(g_write_dir);
   RankData d = make_rank_data(comm, kParticles);
-  write_checkpoint(comm, checkpoint_path(g_write_dir, kStep), make_meta(), d.particles, d.pairs,
-                   d.surfaces);
+  write_checkpoint(comm, checkpoint_path(g_write_dir, kStep), make_meta(), d.particles, d.pairs, d.surfaces);
 }
 
 TEST(CheckpointOtherRankCount, ReadWrittenByAnotherRun) {

@@ -25,13 +25,16 @@ State load(const char* file) {
   s.meta = kerf::read_checkpoint(kerf::Comm(MPI_COMM_SELF), file, s.p, s.pairs, s.surfaces);
   s.by_gid.resize(s.p.n_owned());
   std::iota(s.by_gid.begin(), s.by_gid.end(), std::size_t{0});
-  std::sort(s.by_gid.begin(), s.by_gid.end(), [&](std::size_t a, std::size_t b) { return s.p.gid[a] < s.p.gid[b]; });
+  std::sort(s.by_gid.begin(), s.by_gid.end(),
+            [&](std::size_t a, std::size_t b) { return s.p.gid[a] < s.p.gid[b]; });
   s.pairs.sort_unique();
   s.surfaces.sort_unique();
   return s;
 }
 
-bool same_bits(const kerf::Vec3& a, const kerf::Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
+bool same_bits(const kerf::Vec3& a, const kerf::Vec3& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0;
+}
 
 }  // namespace
 
@@ -55,7 +58,9 @@ int main(int argc, char** argv) {
   auto report = [&](const char* what, long long gid) {
     if (differences++ < 10) std::printf("differs: %s of particle %lld\n", what, gid);
   };
-  if (a.meta.step != b.meta.step) std::printf("differs: step %lld vs %lld\n", (long long)a.meta.step, (long long)b.meta.step), ++differences;
+  if (a.meta.step != b.meta.step)
+    std::printf("differs: step %lld vs %lld\n", (long long)a.meta.step, (long long)b.meta.step),
+        ++differences;
   if (a.p.n_owned() != b.p.n_owned()) {
     std::printf("differs: %zu vs %zu particles\n", a.p.n_owned(), b.p.n_owned());
     ++differences;
@@ -63,7 +68,10 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < a.by_gid.size(); ++k) {
       const std::size_t i = a.by_gid[k], j = b.by_gid[k];
       const auto gid = static_cast<long long>(a.p.gid[i]);
-      if (a.p.gid[i] != b.p.gid[j]) { report("global id", gid); continue; }
+      if (a.p.gid[i] != b.p.gid[j]) {
+        report("global id", gid);
+        continue;
+      }
       if (!same_bits(a.p.x[i], b.p.x[j])) report("position", gid);
       if (!same_bits(a.p.v[i], b.p.v[j])) report("velocity", gid);
       if (!same_bits(a.p.omega[i], b.p.omega[j])) report("angular velocity", gid);
@@ -76,12 +84,13 @@ int main(int argc, char** argv) {
     ++differences;
   }
   if (a.surfaces.keys != b.surfaces.keys || a.surfaces.values != b.surfaces.values) {
-    std::printf("differs: surface contact history (%zu vs %zu records)\n", a.surfaces.size(), b.surfaces.size());
+    std::printf("differs: surface contact history (%zu vs %zu records)\n", a.surfaces.size(),
+                b.surfaces.size());
     ++differences;
   }
   if (differences == 0)
-    std::printf("identical: %zu particles, %zu pair and %zu surface history records at step %lld\n", a.p.n_owned(),
-                a.pairs.size(), a.surfaces.size(), (long long)a.meta.step);
+    std::printf("identical: %zu particles, %zu pair and %zu surface history records at step %lld\n",
+                a.p.n_owned(), a.pairs.size(), a.surfaces.size(), (long long)a.meta.step);
   MPI_Finalize();
   return differences == 0 ? 0 : 1;
 }

@@ -63,5 +63,4 @@ class Scene {
   std::unique_ptr<Engine> engine_;
 };
 
-
 }  // namespace kerf::test

@@ -92,9 +92,8 @@ bool has_line(const std::string& message, const std::string& line) {
 #define EXPECT_LINE(message, line) \
   EXPECT_TRUE(has_line(message, line)) << "expected the line\n  " << (line) << "\nin\n" << (message)
 
-#define EXPECT_CONTAINS(text, part)                                                          \
-  EXPECT_NE(std::string(text).find(part), std::string::npos) << "no '" << (part) << "' in\n" \
-                                                             << (text)
+#define EXPECT_CONTAINS(text, part) \
+  EXPECT_NE(std::string(text).find(part), std::string::npos) << "no '" << (part) << "' in\n" << (text)
 
 // ---- defaults and the resolved tree ----------------------------------------------------
 
@@ -215,8 +214,7 @@ TEST(DeckErrors, UnknownKeyWithoutSuggestionListsAllowedKeys) {
 }
 
 TEST(DeckErrors, UnknownKeyInNamedMapItem) {
-  std::string msg =
-      errors_of(std::string(kMinimal) + "materials: {sand: {density: 2650, frction: 0.4}}\n");
+  std::string msg = errors_of(std::string(kMinimal) + "materials: {sand: {density: 2650, frction: 0.4}}\n");
   EXPECT_LINE(msg, "materials.sand.frction: unknown key; did you mean 'friction'?");
 }
 
@@ -253,18 +251,15 @@ TEST(DeckErrors, RealMustBeANumber) {
 }
 
 TEST(DeckErrors, IntMustBeIntegral) {
-  EXPECT_LINE(errors_of("time: {dt: 1, steps: 2.5}\n"),
-              "time.steps: expected an integer, got '2.5'");
-  EXPECT_LINE(errors_of("time: {dt: 1, steps: ten}\n"),
-              "time.steps: expected an integer, got 'ten'");
+  EXPECT_LINE(errors_of("time: {dt: 1, steps: 2.5}\n"), "time.steps: expected an integer, got '2.5'");
+  EXPECT_LINE(errors_of("time: {dt: 1, steps: ten}\n"), "time.steps: expected an integer, got 'ten'");
   EXPECT_EQ(from("time: {dt: 1, steps: 1e3}\n").root().sub("time").integer("steps"), 1000);
 }
 
 TEST(DeckErrors, BoolMustBeTrueOrFalse) {
   EXPECT_LINE(errors_of(std::string(kMinimal) + "verbose: yes\n"),
               "verbose: expected true or false, got 'yes'");
-  EXPECT_LINE(errors_of(std::string(kMinimal) + "verbose: 1\n"),
-              "verbose: expected true or false, got '1'");
+  EXPECT_LINE(errors_of(std::string(kMinimal) + "verbose: 1\n"), "verbose: expected true or false, got '1'");
   EXPECT_TRUE(from(std::string(kMinimal) + "verbose: true\n").root().flag("verbose"));
 }
 
@@ -287,8 +282,7 @@ TEST(DeckErrors, Bool3NeedsExactlyThreeBools) {
 }
 
 TEST(DeckErrors, StringChoiceAndPathNeedScalars) {
-  EXPECT_LINE(errors_of(std::string(kMinimal) + "title: [a, b]\n"),
-              "title: expected a string, got '[a, b]'");
+  EXPECT_LINE(errors_of(std::string(kMinimal) + "title: [a, b]\n"), "title: expected a string, got '[a, b]'");
   EXPECT_LINE(errors_of(std::string(kMinimal) + "materials: {s: {density: 1, model: [a]}}\n"),
               "materials.s.model: expected one of: hertz_mindlin, linear, got '[a]'");
   EXPECT_LINE(errors_of(std::string(kMinimal) + "output: {dir: {a: 1}}\n"),
@@ -328,12 +322,10 @@ TEST(DeckErrors, TopLevelMustBeAMap) {
 // ---- ranges and choices ----------------------------------------------------------------
 
 TEST(DeckErrors, InclusiveRange) {
-  std::string msg =
-      errors_of(std::string(kMinimal) + "materials: {sand: {density: 2650, friction: -0.1}}\n");
+  std::string msg = errors_of(std::string(kMinimal) + "materials: {sand: {density: 2650, friction: -0.1}}\n");
   EXPECT_LINE(msg, "materials.sand.friction: -0.1 is out of range: must be >= 0 [-]");
   EXPECT_NO_THROW(from(std::string(kMinimal) + "materials: {s: {density: 1, friction: 0}}\n"));
-  EXPECT_LINE(errors_of("time: {dt: 1, steps: 0}\n"),
-              "time.steps: 0 is out of range: must be >= 1");
+  EXPECT_LINE(errors_of("time: {dt: 1, steps: 0}\n"), "time.steps: 0 is out of range: must be >= 1");
 }
 
 TEST(DeckErrors, ExclusiveRange) {
@@ -355,8 +347,7 @@ TEST(DeckErrors, RangeAppliesToEveryComponent) {
 }
 
 TEST(DeckErrors, ChoiceNotAllowed) {
-  std::string msg =
-      errors_of(std::string(kMinimal) + "materials: {s: {density: 1, model: hertz}}\n");
+  std::string msg = errors_of(std::string(kMinimal) + "materials: {s: {density: 1, model: hertz}}\n");
   EXPECT_LINE(msg, "materials.s.model: unknown choice 'hertz' (allowed: hertz_mindlin, linear)");
   msg = errors_of(std::string(kMinimal) + "materials: {s: {density: 1, model: lnear}}\n");
   EXPECT_LINE(msg,
@@ -367,10 +358,8 @@ TEST(DeckErrors, ChoiceNotAllowed) {
 // ---- required keys and variants --------------------------------------------------------
 
 TEST(DeckErrors, RequiredKeysAndSections) {
-  EXPECT_LINE(errors_of("time: {}\n"),
-              "time.dt: required key is missing; expected a real number [s]");
-  EXPECT_LINE(errors_of("title: x\n"),
-              "time.dt: required key is missing; expected a real number [s]");
+  EXPECT_LINE(errors_of("time: {}\n"), "time.dt: required key is missing; expected a real number [s]");
+  EXPECT_LINE(errors_of("title: x\n"), "time.dt: required key is missing; expected a real number [s]");
   EXPECT_LINE(errors_of(std::string(kMinimal) + "materials: {sand: {friction: 0.3}}\n"),
               "materials.sand.density: required key is missing; expected a real number "
               "[kg/m^3]");
@@ -395,8 +384,8 @@ TEST(DeckErrors, RequiredSection) {
 }
 
 TEST(DeckErrors, VariantKeyMissingOrUnknown) {
-  std::string msg = errors_of(std::string(kMinimal) +
-                              "walls: [{point: [0, 0, 0]}, {type: plnae}, {type: sphere}]\n");
+  std::string msg =
+      errors_of(std::string(kMinimal) + "walls: [{point: [0, 0, 0]}, {type: plnae}, {type: sphere}]\n");
   EXPECT_LINE(msg, "walls[0].type: required key is missing; expected one of: cylinder, plane");
   EXPECT_LINE(msg,
               "walls[1].type: unknown type 'plnae'; did you mean 'plane'? (allowed: cylinder, "
@@ -507,8 +496,7 @@ TEST(Overrides, MalformedOverrides) {
 }
 
 TEST(Overrides, ValuesAreValidatedLikeTheDeck) {
-  EXPECT_LINE(errors_of(kMinimal, {"time.dt=abc"}),
-              "time.dt: expected a real number [s], got 'abc'");
+  EXPECT_LINE(errors_of(kMinimal, {"time.dt=abc"}), "time.dt: expected a real number [s], got 'abc'");
   EXPECT_LINE(errors_of(kMinimal, {"time.dtt=1"}), "time.dtt: unknown key; did you mean 'dt'?");
 }
 
@@ -539,8 +527,7 @@ class DeckFile : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("kerf_test_deck_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("kerf_test_deck_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::create_directories(dir_ / "sub");
   }
   void TearDown() override { fs::remove_all(dir_); }

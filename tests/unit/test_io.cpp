@@ -36,9 +36,8 @@ namespace fs = std::filesystem;
 class IoTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("kerf_test_io_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("kerf_test_io_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -175,8 +174,7 @@ std::map<std::string, std::vector<unsigned char>> checkpoint_bytes(ParticleStore
     if (!(info.flags & kCheckpoint)) return;
     using T = typename std::decay_t<decltype(column)>::value_type;
     std::vector<unsigned char> bytes(p.n_owned() * sizeof(T));
-    if (!bytes.empty())
-      std::memcpy(bytes.data(), static_cast<const void*>(column.data()), bytes.size());
+    if (!bytes.empty()) std::memcpy(bytes.data(), static_cast<const void*>(column.data()), bytes.size());
     out[std::string(info.name)] = std::move(bytes);
   });
   return out;
@@ -192,8 +190,7 @@ CheckpointMeta make_meta() {
   meta.removed = 7;
   meta.version = "0.1.0-test";
   // Larger than the 64 KiB an attribute could hold in the object header.
-  for (int k = 0; k < 5000; ++k)
-    meta.deck_yaml += "material_" + std::to_string(k) + ": {E: 7e10, µ: 0.3}\n";
+  for (int k = 0; k < 5000; ++k) meta.deck_yaml += "material_" + std::to_string(k) + ": {E: 7e10, µ: 0.3}\n";
   return meta;
 }
 
@@ -311,9 +308,9 @@ TEST_F(IoTest, CheckpointLayoutIsTheDocumentedOne) {
   EXPECT_EQ(dataset_dims(f, "/history/pairs/values"), (std::vector<hsize_t>{5, 3}));
   EXPECT_EQ(dataset_dims(f, "/history/surfaces/values"), (std::vector<hsize_t>{5, 2}));
   EXPECT_EQ(H5Lexists(f, "/particles/mass", H5P_DEFAULT), 0);  // not a kCheckpoint field
-  for (const char* name : {"format", "format_version", "step", "time", "dt", "list_time",
-                           "next_gid", "removed", "n_particles", "ranks", "deck_yaml", "version",
-                           "pair_history_stride", "surface_history_stride"})
+  for (const char* name :
+       {"format", "format_version", "step", "time", "dt", "list_time", "next_gid", "removed", "n_particles",
+        "ranks", "deck_yaml", "version", "pair_history_stride", "surface_history_stride"})
     EXPECT_GT(H5Aexists(f, name), 0) << name;
   H5Fclose(f);
 }
@@ -367,9 +364,7 @@ TEST_F(IoTest, ReadingAMissingFileNamesIt) {
   ParticleStore p;
   History h;
   const fs::path file = dir_ / "ckpt_000000000001.h5";
-  EXPECT_NE(error_message([&] {
-              read_checkpoint(comm, file, p, h.pairs, h.surfaces);
-            }).find(file.string()),
+  EXPECT_NE(error_message([&] { read_checkpoint(comm, file, p, h.pairs, h.surfaces); }).find(file.string()),
             std::string::npos);
 }
 
@@ -383,8 +378,7 @@ TEST_F(IoTest, ReadingAFileWithoutADatasetNamesBoth) {
   ASSERT_GE(H5Ldelete(f, "/particles/omega", H5P_DEFAULT), 0);
   H5Fclose(f);
 
-  const std::string message =
-      error_message([&] { read_checkpoint(comm, file, p, h.pairs, h.surfaces); });
+  const std::string message = error_message([&] { read_checkpoint(comm, file, p, h.pairs, h.surfaces); });
   EXPECT_NE(message.find(file.string()), std::string::npos) << message;
   EXPECT_NE(message.find("/particles/omega"), std::string::npos) << message;
 }
@@ -396,8 +390,7 @@ TEST_F(IoTest, ReadingWithAnotherHistoryStrideFails) {
   const fs::path file = checkpoint_path(dir_, 1);
   write_checkpoint(comm, file, CheckpointMeta{}, p, h.pairs, h.surfaces);
   h.pairs.stride = 4;
-  const std::string message =
-      error_message([&] { read_checkpoint(comm, file, p, h.pairs, h.surfaces); });
+  const std::string message = error_message([&] { read_checkpoint(comm, file, p, h.pairs, h.surfaces); });
   EXPECT_NE(message.find(file.string()), std::string::npos) << message;
   EXPECT_NE(message.find("stride"), std::string::npos) << message;
 }
@@ -468,16 +461,14 @@ TEST_F(IoTest, VtkResumeDropsLaterEntriesAndNewRunStartsOver) {
   }
   {
     VtkOutput out(comm, vtk, 10);
-    EXPECT_EQ(
-        collection_files(vtk / "particles.pvd"),
-        (std::vector<std::string>{"particles_000000000000.pvtp", "particles_000000000010.pvtp"}));
+    EXPECT_EQ(collection_files(vtk / "particles.pvd"),
+              (std::vector<std::string>{"particles_000000000000.pvtp", "particles_000000000010.pvtp"}));
     EXPECT_TRUE(collection_files(vtk / "surfaces.pvd").empty());
     out.write_particles(10, 10.0, p);  // a step written again is listed once
     out.write_particles(20, 20.0, p);
-    EXPECT_EQ(
-        collection_files(vtk / "particles.pvd"),
-        (std::vector<std::string>{"particles_000000000000.pvtp", "particles_000000000010.pvtp",
-                                  "particles_000000000020.pvtp"}));
+    EXPECT_EQ(collection_files(vtk / "particles.pvd"),
+              (std::vector<std::string>{"particles_000000000000.pvtp", "particles_000000000010.pvtp",
+                                        "particles_000000000020.pvtp"}));
   }
   VtkOutput fresh(comm, vtk, -1);
   EXPECT_FALSE(fs::exists(vtk / "particles.pvd"));
@@ -490,12 +481,10 @@ TEST_F(IoTest, VtkSurfacesCarryIdAndForce) {
                     {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 0)},
                     {{0, 1, 2}, {1, 3, 2}},
                     Vec3(1, 2, 3)};
-  SurfaceMesh wall{
-      "wall", {Vec3(0, 0, 1), Vec3(1, 0, 1), Vec3(0, 1, 1)}, {{0, 1, 2}}, Vec3(-4, 0, 0)};
+  SurfaceMesh wall{"wall", {Vec3(0, 0, 1), Vec3(1, 0, 1), Vec3(0, 1, 1)}, {{0, 1, 2}}, Vec3(-4, 0, 0)};
   VtkOutput out(comm, vtk, -1);
   out.write_surfaces(7, 0.5, {blade, wall});
-  EXPECT_EQ(collection_files(vtk / "surfaces.pvd"),
-            (std::vector<std::string>{"surfaces_000000000007.vtp"}));
+  EXPECT_EQ(collection_files(vtk / "surfaces.pvd"), (std::vector<std::string>{"surfaces_000000000007.vtp"}));
 
   vtkNew<vtkXMLPolyDataReader> reader;
   reader->SetFileName((vtk / "surfaces_000000000007.vtp").c_str());

@@ -74,20 +74,16 @@ TEST(Schema, MarkdownListsEveryKeyPath) {
   for (const char* path :
        {"`title`", "`time.dt`", "`materials.<name>.friction`", "`materials.<name>.restitution`",
         "`materials.<name>.model`", "`walls[].type`", "`walls[].name`", "`walls[].normal`",
-        "`walls[].radius`", "`clumps[].file`", "walls[] (type: plane)",
-        "walls[] (type: cylinder)"}) {
+        "`walls[].radius`", "`clumps[].file`", "walls[] (type: plane)", "walls[] (type: cylinder)"}) {
     EXPECT_NE(md.find(path), std::string::npos) << "missing " << path << " in\n" << md;
   }
-  EXPECT_NE(md.find("| key path | type | unit | default | allowed | description |"),
-            std::string::npos);
+  EXPECT_NE(md.find("| key path | type | unit | default | allowed | description |"), std::string::npos);
 }
 
 TEST(Schema, MarkdownRowsCarryTypeUnitDefaultAndRange) {
   const std::string md = to_markdown(sample_schema(), "ref");
-  EXPECT_NE(md.find("| `time.dt` | real | s | required | > 0 | time step |"), std::string::npos)
-      << md;
-  EXPECT_NE(md.find("| `materials.<name>.friction` | real | - | `0.5` | >= 0, <= 2 |"),
-            std::string::npos)
+  EXPECT_NE(md.find("| `time.dt` | real | s | required | > 0 | time step |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `materials.<name>.friction` | real | - | `0.5` | >= 0, <= 2 |"), std::string::npos)
       << md;
   EXPECT_NE(md.find(">= 0, < 1"), std::string::npos);
   EXPECT_NE(md.find("`hertz_mindlin`, `linear`"), std::string::npos);

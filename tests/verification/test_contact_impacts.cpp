@@ -93,8 +93,7 @@ double hertz_restitution_reference(double m, double R, double e_star, double dam
 // Measured restitution of a sphere dropped on a wall at speed v (no gravity).
 double wall_restitution(const std::string& model, double e, double v, double kn, double dt_fraction) {
   const double R = 2.5e-3;
-  const std::string walls =
-      "walls:\n  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: m}\n";
+  const std::string walls = "walls:\n  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: m}\n";
   Scene scene(deck(2500, 1e8, 0.3, e, 0.0, walls, model, kn), {{Vec3(0, 0, R + 1e-6), R, Vec3(0, 0, -v)}},
               {"time.dt_fraction=" + std::to_string(dt_fraction)});
   auto& p = scene.sim().particles;
@@ -138,8 +137,7 @@ INSTANTIATE_TEST_SUITE_P(Targets, RestitutionSweep, ::testing::Values(0.2, 0.4, 
 // follow from Coulomb's law with the measured normal restitution.
 TEST(ObliqueImpact, SlidingRegimeFollowsCoulomb) {
   const double R = 2.5e-3, mu = 0.092, speed = 3.9;
-  const std::string walls =
-      "walls:\n  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: m}\n";
+  const std::string walls = "walls:\n  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: m}\n";
   for (const double angle_deg : {40.0, 50.0, 60.0, 70.0, 80.0}) {
     const double th = angle_deg * kPi / 180.0;
     const double vn = speed * std::cos(th), vt = speed * std::sin(th);

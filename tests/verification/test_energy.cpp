@@ -31,8 +31,8 @@ std::vector<Sphere> fcc_lattice(int cells, double r, double squeeze, double spee
     for (int j = 0; j < cells; ++j)
       for (int k = 0; k < cells; ++k)
         for (const Vec3& b : basis)
-          out.push_back({(Vec3(i + 0.25, j + 0.25, k + 0.25) + b) * c, r,
-                         Vec3(u(rng), u(rng), u(rng)) * speed});
+          out.push_back(
+              {(Vec3(i + 0.25, j + 0.25, k + 0.25) + b) * c, r, Vec3(u(rng), u(rng), u(rng)) * speed});
   return out;
 }
 
@@ -46,10 +46,14 @@ std::vector<Sphere> gas(int n, double L, double r, double speed, std::uint64_t s
     for (const auto& s : out) {
       Vec3 d = s.x - x;
       for (int a = 0; a < 3; ++a) d[a] -= L * std::round(d[a] / L);
-      if (d.norm() < 2.2 * r) { free = false; break; }
+      if (d.norm() < 2.2 * r) {
+        free = false;
+        break;
+      }
     }
     if (!free) continue;
-    out.push_back({x, r * (0.9 + 0.2 * u(rng)), Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5) * (2.0 * speed)});
+    out.push_back(
+        {x, r * (0.9 + 0.2 * u(rng)), Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5) * (2.0 * speed)});
   }
   return out;
 }
@@ -65,7 +69,8 @@ double total_energy(Simulation& sim) {
 std::string periodic_deck(double L, double fraction) {
   std::ostringstream deck;
   deck.precision(17);
-  deck << "domain: {lo: [0, 0, 0], hi: [" << L << ", " << L << ", " << L << "], periodic: [true, true, true]}\n"
+  deck << "domain: {lo: [0, 0, 0], hi: [" << L << ", " << L << ", " << L
+       << "], periodic: [true, true, true]}\n"
        << "gravity: [0, 0, 0]\n"
        << "time: {steps: 1, dt_fraction: " << fraction << "}\n"
        << "materials: {m: {density: 2500, youngs_modulus: 1e8, poisson_ratio: 0.3, restitution: 1.0, "
@@ -91,8 +96,14 @@ EnergyError energy_error(const std::string& deck, const std::vector<Sphere>& sph
     if (k % sample_every != 0) continue;
     const double e = total_energy(scene.sim());
     err.peak = std::max(err.peak, std::abs(e - e0) / e0);
-    if (k <= window) { first += e; n_first += 1.0; }
-    if (k > steps - window) { last += e; n_last += 1.0; }
+    if (k <= window) {
+      first += e;
+      n_first += 1.0;
+    }
+    if (k > steps - window) {
+      last += e;
+      n_last += 1.0;
+    }
   }
   err.drift = std::abs(last / n_last - first / n_first) / e0;
   return err;

@@ -8,6 +8,7 @@
 
 #include "kerf/contact/contact_kinematics.hpp"
 #include "kerf/contact/material.hpp"
+#include "kerf/contact/one_contact.hpp"
 #include "kerf/contact/pair_coeffs.hpp"
 #include "kerf/contact/tangential_spring.hpp"
 
@@ -21,25 +22,31 @@ struct HertzMindlin {
   static constexpr double kMaxDtFraction = 0.3;
   static constexpr const char* kReferenceTimeName = "Rayleigh time";
 
-  static ContactForce compute(const PairCoeffs& c, const ContactKinematics& k, double dt,
-                              double* history) {
-    const double a = std::sqrt(k.r_eff * k.overlap);
-    const double s_n = 2.0 * c.e_star * a;
-    const double damp_n = c.damp_hertz * std::sqrt(s_n * k.m_eff);
-    const double v_n = k.v_rel.dot(k.n);
-    ContactForce out;
-    out.normal = (4.0 / 3.0) * c.e_star * a * k.overlap - damp_n * v_n;
-    const double k_t = 8.0 * c.g_star * a;
-    const double damp_t = damp_n * c.sqrt_st_over_sn;
-    const Vec3 v_t = k.v_rel - v_n * k.n;
-    out.tangential =
-        tangential_spring(history, k.n, v_t, k_t, damp_t, c.friction * std::abs(out.normal), dt);
-    return out;
+  static ContactForce compute(const PairCoeffs& c, const ContactKinematics& k, double dt, double* history) {
+    return compute_one_contact<HertzMindlin>(c, k, dt, history);
+  }
+
+  /// Lanes 0..n-1 of b: normal force fn, tangential force and updated history.
+  template <int W>
+  static void compute_batch(ContactBatch<W>& b, double dt) {
+    for (int l = 0; l < b.n; ++l) {
+      const double overlap = b.overlap[l];
+      const double a = std::sqrt(b.r_eff[l] * overlap);
+      const double s_n = 2.0 * b.e_star[l] * a;
+      const double damp_n = b.damp_hertz[l] * std::sqrt(s_n * b.m_eff[l]);
+      const double nx = b.nx[l], ny = b.ny[l], nz = b.nz[l];
+      const double v_n = b.vx[l] * nx + b.vy[l] * ny + b.vz[l] * nz;
+      const double fn = (4.0 / 3.0) * b.e_star[l] * a * overlap - damp_n * v_n;
+      const double k_t = 8.0 * b.g_star[l] * a;
+      const double damp_t = damp_n * b.sqrt_st_over_sn[l];
+      tangential_spring_lane(b, l, b.vx[l] - v_n * nx, b.vy[l] - v_n * ny, b.vz[l] - v_n * nz, k_t, damp_t,
+                             b.friction[l] * std::abs(fn), dt);
+      b.fn[l] = fn;
+    }
   }
 
   /// Rayleigh time pi r sqrt(rho/G) / (0.1631 nu + 0.8766) of a particle of this material.
-  static double reference_time(const Material& m, double radius, double /*mass*/,
-                               double /*max_kn*/) {
+  static double reference_time(const Material& m, double radius, double /*mass*/, double /*max_kn*/) {
     return std::numbers::pi * radius * std::sqrt(m.density / m.shear_modulus()) /
            (0.1631 * m.poisson_ratio + 0.8766);
   }

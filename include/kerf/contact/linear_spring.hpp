@@ -7,6 +7,7 @@
 
 #include "kerf/contact/contact_kinematics.hpp"
 #include "kerf/contact/material.hpp"
+#include "kerf/contact/one_contact.hpp"
 #include "kerf/contact/pair_coeffs.hpp"
 #include "kerf/contact/tangential_spring.hpp"
 
@@ -20,20 +21,25 @@ struct LinearSpring {
   static constexpr double kMaxDtFraction = 0.2;
   static constexpr const char* kReferenceTimeName = "sqrt(m/k_n)";
 
-  static ContactForce compute(const PairCoeffs& c, const ContactKinematics& k, double dt,
-                              double* history) {
-    const double two_zeta_sqrt_m = 2.0 * c.zeta * std::sqrt(k.m_eff);
-    const double v_n = k.v_rel.dot(k.n);
-    ContactForce out;
-    out.normal = c.kn * k.overlap - two_zeta_sqrt_m * std::sqrt(c.kn) * v_n;
-    const Vec3 v_t = k.v_rel - v_n * k.n;
-    out.tangential = tangential_spring(history, k.n, v_t, c.kt, two_zeta_sqrt_m * std::sqrt(c.kt),
-                                       c.friction * std::abs(out.normal), dt);
-    return out;
+  static ContactForce compute(const PairCoeffs& c, const ContactKinematics& k, double dt, double* history) {
+    return compute_one_contact<LinearSpring>(c, k, dt, history);
   }
 
-  static double reference_time(const Material& /*m*/, double /*radius*/, double mass,
-                               double max_kn) {
+  /// Lanes 0..n-1 of b: normal force fn, tangential force and updated history.
+  template <int W>
+  static void compute_batch(ContactBatch<W>& b, double dt) {
+    for (int l = 0; l < b.n; ++l) {
+      const double two_zeta_sqrt_m = 2.0 * b.zeta[l] * std::sqrt(b.m_eff[l]);
+      const double nx = b.nx[l], ny = b.ny[l], nz = b.nz[l];
+      const double v_n = b.vx[l] * nx + b.vy[l] * ny + b.vz[l] * nz;
+      const double fn = b.kn[l] * b.overlap[l] - two_zeta_sqrt_m * std::sqrt(b.kn[l]) * v_n;
+      tangential_spring_lane(b, l, b.vx[l] - v_n * nx, b.vy[l] - v_n * ny, b.vz[l] - v_n * nz, b.kt[l],
+                             two_zeta_sqrt_m * std::sqrt(b.kt[l]), b.friction[l] * std::abs(fn), dt);
+      b.fn[l] = fn;
+    }
+  }
+
+  static double reference_time(const Material& /*m*/, double /*radius*/, double mass, double max_kn) {
     return std::sqrt(mass / max_kn);
   }
 

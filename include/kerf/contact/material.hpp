@@ -22,7 +22,7 @@ struct Material {
 
 class MaterialTable {
  public:
-  int add(Material m);  ///< returns the material id
+  int add(Material m);                    ///< returns the material id
   int id(const std::string& name) const;  ///< -1 if absent
   const Material& operator[](int id) const { return materials_[static_cast<std::size_t>(id)]; }
   int size() const { return static_cast<int>(materials_.size()); }

@@ -44,9 +44,7 @@ class PairTable {
  public:
   PairTable() = default;
   PairTable(const MaterialTable& materials, const std::vector<PairOverride>& overrides);
-  const PairCoeffs& operator()(int a, int b) const {
-    return table_[static_cast<std::size_t>(a * n_ + b)];
-  }
+  const PairCoeffs& operator()(int a, int b) const { return table_[static_cast<std::size_t>(a * n_ + b)]; }
   int size() const { return n_; }
 
  private:

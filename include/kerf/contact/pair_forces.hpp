@@ -8,8 +8,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kerf/contact/contact_batch.hpp"
 #include "kerf/contact/contact_kinematics.hpp"
 #include "kerf/contact/pair_coeffs.hpp"
+#include "kerf/core/box.hpp"
 #include "kerf/particles/pair_list.hpp"
 #include "kerf/particles/particle_store.hpp"
 
@@ -19,19 +21,70 @@ struct PairForceStats {
   /// Contacts with an owned particle; a pair shared with another rank counts 1/2 here, so
   /// the sum over ranks is the number of contacts.
   double contacts = 0.0;
-  double max_overlap_ratio = 0.0;  ///< overlap / smaller radius
+  double max_overlap_ratio = 0.0;           ///< overlap / smaller radius
   std::int64_t worst_a = -1, worst_b = -1;  ///< gids of the pair with that ratio
 };
+
+namespace detail {
+
+/// Per-lane data of a pair batch that the law does not see: who the pair is and the
+/// geometry from which the kinematics are formed.
+template <int W>
+struct PairLanes {
+  alignas(64) double dx[W], dy[W], dz[W], dist2[W], ri[W], rj[W], mi[W], mj[W];
+  alignas(64) double dvx[W], dvy[W], dvz[W], wix[W], wiy[W], wiz[W], wjx[W], wjy[W], wjz[W];
+  alignas(64) double ci[W], cj[W];  ///< lever arms to the contact point
+  std::uint32_t i[W], j[W], e[W];
+};
+
+/// Contact kinematics of lanes 0..n-1 from their separations and velocities.
+template <int W>
+inline void pair_kinematics(PairLanes<W>& q, ContactBatch<W>& b) {
+  for (int l = 0; l < b.n; ++l) {
+    const double dist = std::sqrt(q.dist2[l]);
+    const double inv_dist = 1.0 / dist;
+    const double nx = q.dx[l] * inv_dist, ny = q.dy[l] * inv_dist, nz = q.dz[l] * inv_dist;
+    const double rsum = q.ri[l] + q.rj[l];
+    const double overlap = rsum - dist;
+    // R* = ri rj / (ri + rj) and m* = mi mj / (mi + mj) with one division.
+    const double msum = q.mi[l] + q.mj[l];
+    const double inv = 1.0 / (rsum * msum);
+    b.r_eff[l] = q.ri[l] * q.rj[l] * msum * inv;
+    b.m_eff[l] = q.mi[l] * q.mj[l] * rsum * inv;
+    const double ci = q.ri[l] - 0.5 * overlap, cj = q.rj[l] - 0.5 * overlap;
+    // v_rel = v_i - v_j - (ci w_i + cj w_j) x n
+    const double sx = ci * q.wix[l] + cj * q.wjx[l];
+    const double sy = ci * q.wiy[l] + cj * q.wjy[l];
+    const double sz = ci * q.wiz[l] + cj * q.wjz[l];
+    b.vx[l] = q.dvx[l] - (sy * nz - sz * ny);
+    b.vy[l] = q.dvy[l] - (sz * nx - sx * nz);
+    b.vz[l] = q.dvz[l] - (sx * ny - sy * nx);
+    b.nx[l] = nx;
+    b.ny[l] = ny;
+    b.nz[l] = nz;
+    b.overlap[l] = overlap;
+    q.ci[l] = ci;
+    q.cj[l] = cj;
+  }
+}
+
+}  // namespace detail
 
 /// Adds contact forces and torques to f and torque of all local particles (ghost
 /// entries receive partial sums that are discarded). Zeroes the history of listed pairs
 /// that are not in contact.
+///
+/// Pairs in contact are gathered into batches of kContactLanes, evaluated lane-wise
+/// (vectorised), then scattered in list order: each particle still sums its pair forces
+/// in partner-gid order, whatever the batch boundaries (which differ between ranks).
 template <class Law>
-PairForceStats compute_pair_forces(ParticleStore& p, PairList& list, const PairTable& table,
-                                   const Vec3& box_length, double dt) {
+PairForceStats compute_pair_forces(ParticleStore& p, PairList& list, const PairTable& table, const Box& box,
+                                   double dt) {
+  const Vec3 box_length = box.length();
+  constexpr int W = kContactLanes;
   PairForceStats stats;
   const std::size_t rows = list.order.size();
-  const int stride = list.stride;
+  const auto stride = static_cast<std::size_t>(list.stride);
   Vec3* const f = p.f.data();
   Vec3* const t = p.torque.data();
   const Vec3* const x = p.x.data();
@@ -42,9 +95,64 @@ PairForceStats compute_pair_forces(ParticleStore& p, PairList& list, const PairT
   const std::int32_t* const mat = p.material.data();
   const Int3* const img = p.image.data();
   const std::uint32_t* const partner = list.partner.data();
+  double* const history = list.history.data();
   const auto n_owned = static_cast<std::uint32_t>(p.n_owned());
+  std::int64_t contacts_local = 0, contacts_shared = 0;
   double worst = 0.0;
   std::uint32_t worst_i = 0, worst_j = 0;
+
+  // Images differ only across periodic boundaries; one material needs no lookups.
+  const bool periodic = box.any_periodic();
+  const bool one_material = table.size() == 1;
+  ContactBatch<W> b;
+  detail::PairLanes<W> q;
+  b.n = 0;
+  // The row particle whose own pair forces are being summed (flushed when its row ends).
+  std::uint32_t row_i = 0;
+  bool row_open = false;
+  Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+
+  auto scatter = [&]() {
+    detail::pair_kinematics(q, b);
+    Law::compute_batch(b, dt);
+    for (int l = 0; l < b.n; ++l) {
+      const std::uint32_t i = q.i[l], j = q.j[l];
+      if (!row_open || i != row_i) {
+        if (row_open) {
+          f[row_i] += fi;
+          t[row_i] += ti;
+        }
+        row_i = i;
+        row_open = true;
+        fi.setZero();
+        ti.setZero();
+      }
+      const Vec3 n(b.nx[l], b.ny[l], b.nz[l]);
+      const Vec3 ft(b.tx[l], b.ty[l], b.tz[l]);
+      const Vec3 force = b.fn[l] * n + ft;
+      const Vec3 qt = (-n).cross(ft);
+      fi += force;
+      ti += q.ci[l] * qt;
+      f[j] -= force;
+      t[j] += q.cj[l] * qt;
+      double* h = history + static_cast<std::size_t>(q.e[l]) * stride;
+      h[0] = b.hx[l];
+      h[1] = b.hy[l];
+      h[2] = b.hz[l];
+      if (i < n_owned && j < n_owned)
+        ++contacts_local;
+      else
+        ++contacts_shared;
+      // overlap / r_min > worst without a division per contact.
+      const double r_min = std::min(q.ri[l], q.rj[l]);
+      if (b.overlap[l] > worst * r_min) {
+        worst = b.overlap[l] / r_min;
+        worst_i = i;
+        worst_j = j;
+      }
+    }
+    b.n = 0;
+  };
 
   for (std::size_t k = 0; k < rows; ++k) {
     const std::uint32_t beg = list.row_start[k], end = list.row_start[k + 1];
@@ -54,48 +162,59 @@ PairForceStats compute_pair_forces(ParticleStore& p, PairList& list, const PairT
     const double ri = rad[i], mi = mass[i];
     const Int3 oi = img[i];
     const int mi_id = mat[i];
-    Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
     for (std::uint32_t e = beg; e < end; ++e) {
       const std::uint32_t j = partner[e];
       Vec3 d = xi - x[j];
-      const Int3& oj = img[j];
-      if (oi != oj)
-        for (int a = 0; a < 3; ++a) d[a] += static_cast<double>(oi[a] - oj[a]) * box_length[a];
+      if (periodic) {
+        const Int3& oj = img[j];
+        if (oi != oj)
+          for (int a = 0; a < 3; ++a) d[a] += static_cast<double>(oi[a] - oj[a]) * box_length[a];
+      }
       const double rj = rad[j];
       const double rsum = ri + rj;
       const double dist2 = d.squaredNorm();
-      double* h = list.history.data() + static_cast<std::size_t>(e) * static_cast<std::size_t>(stride);
+      double* h = history + static_cast<std::size_t>(e) * stride;
       if (dist2 >= rsum * rsum) {
-        std::fill(h, h + stride, 0.0);
+        // Most separated pairs were separated last step too: leave their (zero)
+        // history lines clean rather than write them again.
+        if (h[0] != 0.0 || h[1] != 0.0 || h[2] != 0.0) std::fill(h, h + stride, 0.0);
         continue;
       }
-      const double dist = std::sqrt(dist2);
-      ContactKinematics kin;
-      kin.n = d / dist;
-      kin.overlap = rsum - dist;
-      kin.r_eff = ri * rj / rsum;
-      const double mj = mass[j];
-      kin.m_eff = mi * mj / (mi + mj);
-      const double ci = ri - 0.5 * kin.overlap, cj = rj - 0.5 * kin.overlap;
-      kin.v_rel = vi - v[j] - (ci * wi + cj * w[j]).cross(kin.n);
-      const ContactForce cf = Law::compute(table(mi_id, mat[j]), kin, dt, h);
-      const Vec3 force = cf.normal * kin.n + cf.tangential;
-      const Vec3 q = (-kin.n).cross(cf.tangential);
-      fi += force;
-      ti += ci * q;
-      f[j] -= force;
-      t[j] += cj * q;
-      stats.contacts += (i < n_owned && j < n_owned) ? 1.0 : 0.5;
-      const double ratio = kin.overlap / std::min(ri, rj);
-      if (ratio > worst) {
-        worst = ratio;
-        worst_i = i;
-        worst_j = j;
-      }
+      const int l = b.n++;
+      q.dx[l] = d.x();
+      q.dy[l] = d.y();
+      q.dz[l] = d.z();
+      q.dist2[l] = dist2;
+      q.ri[l] = ri;
+      q.rj[l] = rj;
+      q.mi[l] = mi;
+      q.mj[l] = mass[j];
+      const Vec3 dv = vi - v[j];
+      q.dvx[l] = dv.x();
+      q.dvy[l] = dv.y();
+      q.dvz[l] = dv.z();
+      q.wix[l] = wi.x();
+      q.wiy[l] = wi.y();
+      q.wiz[l] = wi.z();
+      q.wjx[l] = w[j].x();
+      q.wjy[l] = w[j].y();
+      q.wjz[l] = w[j].z();
+      q.i[l] = i;
+      q.j[l] = j;
+      q.e[l] = e;
+      b.set_coeffs(l, one_material ? table(0, 0) : table(mi_id, mat[j]));
+      b.hx[l] = h[0];
+      b.hy[l] = h[1];
+      b.hz[l] = h[2];
+      if (b.n == W) scatter();
     }
-    f[i] += fi;
-    t[i] += ti;
   }
+  if (b.n > 0) scatter();
+  if (row_open) {
+    f[row_i] += fi;
+    t[row_i] += ti;
+  }
+  stats.contacts = static_cast<double>(contacts_local) + 0.5 * static_cast<double>(contacts_shared);
   stats.max_overlap_ratio = worst;
   if (worst > 0.0) {
     stats.worst_a = p.gid[worst_i];

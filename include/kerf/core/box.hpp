@@ -47,8 +47,14 @@ class BinGrid {
       int k = static_cast<int>(std::floor((p[d] - box_.lo[d]) * inv_size_[d]));
       int w = 0;
       if (box_.periodic[d]) {
-        while (k < 0) { k += dims_[d]; ++w; }
-        while (k >= dims_[d]) { k -= dims_[d]; --w; }
+        while (k < 0) {
+          k += dims_[d];
+          ++w;
+        }
+        while (k >= dims_[d]) {
+          k -= dims_[d];
+          --w;
+        }
       } else {
         k = k < 0 ? 0 : (k >= dims_[d] ? dims_[d] - 1 : k);
       }

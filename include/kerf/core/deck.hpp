@@ -29,8 +29,7 @@ class Deck {
                    const schema::Section& schema);
   /// Same from YAML text (tests); relative paths resolve against `base_dir`.
   static Deck from_string(const std::string& yaml_text, const std::vector<std::string>& overrides,
-                          const schema::Section& schema,
-                          const std::filesystem::path& base_dir = ".");
+                          const schema::Section& schema, const std::filesystem::path& base_dir = ".");
 
   DeckView root() const;
   /// The resolved tree (defaults filled, paths made absolute) for run.json / YAML dump.

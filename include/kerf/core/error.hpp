@@ -19,8 +19,7 @@ class Error : public std::runtime_error {
 class InputError : public Error {
  public:
   InputError(std::string key_path, const std::string& message)
-      : Error(key_path.empty() ? message : key_path + ": " + message),
-        key_path_(std::move(key_path)) {}
+      : Error(key_path.empty() ? message : key_path + ": " + message), key_path_(std::move(key_path)) {}
   const std::string& key_path() const { return key_path_; }
 
  private:

@@ -40,20 +40,46 @@ struct Param {
   /// Numeric bounds applied to every component (Int, Real, Vec3, RealList).
   std::optional<double> min, max;
   bool min_exclusive = false, max_exclusive = false;
-  std::vector<std::string> choices;  ///< for Choice
-  std::optional<std::size_t> length; ///< exact length for RealList / StringList
+  std::vector<std::string> choices;   ///< for Choice
+  std::optional<std::size_t> length;  ///< exact length for RealList / StringList
 
   // Fluent setters so a schema reads like a table.
-  Param& unit_(std::string u) { unit = std::move(u); return *this; }
-  Param& doc_(std::string d) { doc = std::move(d); return *this; }
-  Param& required_() { required = true; return *this; }
-  Param& default_(std::string d) { default_value = std::move(d); return *this; }
-  Param& min_(double v, bool exclusive = false) { min = v; min_exclusive = exclusive; return *this; }
-  Param& max_(double v, bool exclusive = false) { max = v; max_exclusive = exclusive; return *this; }
+  Param& unit_(std::string u) {
+    unit = std::move(u);
+    return *this;
+  }
+  Param& doc_(std::string d) {
+    doc = std::move(d);
+    return *this;
+  }
+  Param& required_() {
+    required = true;
+    return *this;
+  }
+  Param& default_(std::string d) {
+    default_value = std::move(d);
+    return *this;
+  }
+  Param& min_(double v, bool exclusive = false) {
+    min = v;
+    min_exclusive = exclusive;
+    return *this;
+  }
+  Param& max_(double v, bool exclusive = false) {
+    max = v;
+    max_exclusive = exclusive;
+    return *this;
+  }
   Param& positive() { return min_(0.0, true); }
   Param& non_negative() { return min_(0.0, false); }
-  Param& choices_(std::vector<std::string> c) { choices = std::move(c); return *this; }
-  Param& length_(std::size_t n) { length = n; return *this; }
+  Param& choices_(std::vector<std::string> c) {
+    choices = std::move(c);
+    return *this;
+  }
+  Param& length_(std::size_t n) {
+    length = n;
+    return *this;
+  }
 };
 
 struct Section {
@@ -87,7 +113,6 @@ std::string to_markdown(const Section& root, const std::string& title);
 /// Levenshtein distance; used for "did you mean" suggestions.
 std::size_t edit_distance(const std::string& a, const std::string& b);
 /// The closest of `candidates` to `word` if it is close enough to be a likely typo.
-std::optional<std::string> closest(const std::string& word,
-                                   const std::vector<std::string>& candidates);
+std::optional<std::string> closest(const std::string& word, const std::vector<std::string>& candidates);
 
 }  // namespace kerf::schema

@@ -40,8 +40,7 @@ class Surface {
   /// Signed distance from point c to the surface displaced by `offset` (negative inside a
   /// solid tool or behind a wall), with the unit normal pointing from the surface
   /// towards c and the nearest surface point.
-  virtual double signed_distance(const Vec3& c, const Vec3& offset, Vec3& normal,
-                                 Vec3& point) const = 0;
+  virtual double signed_distance(const Vec3& c, const Vec3& offset, Vec3& normal, Vec3& point) const = 0;
   double signed_distance(const Vec3& c, Vec3& normal, Vec3& point) const {
     return signed_distance(c, offset_, normal, point);
   }
@@ -76,7 +75,10 @@ class PlaneWall final : public Surface {
   void triangulate(std::vector<Vec3>& points, std::vector<std::array<int, 3>>& tris) const override;
   std::string describe() const override;
   /// Extent used only for drawing the (infinite) plane.
-  void set_draw_extent(const Vec3& lo, const Vec3& hi) { draw_lo_ = lo; draw_hi_ = hi; }
+  void set_draw_extent(const Vec3& lo, const Vec3& hi) {
+    draw_lo_ = lo;
+    draw_hi_ = hi;
+  }
 
  private:
   Vec3 point_, normal_;

@@ -19,9 +19,9 @@ using SurfaceSet = std::vector<std::unique_ptr<Surface>>;
 
 /// Lists, per surface, the owned particles whose x_list_ref is within radius + skin of
 /// the surface at its pose `offsets[s]`; attaches history records keyed (gid, surface).
-void build_surface_lists(const ParticleStore& p, const SurfaceSet& surfaces,
-                         const std::vector<Vec3>& offsets, double skin, int stride,
-                         const HistoryRecords& records, std::vector<SurfaceList>& lists);
+void build_surface_lists(const ParticleStore& p, const SurfaceSet& surfaces, const std::vector<Vec3>& offsets,
+                         double skin, int stride, const HistoryRecords& records,
+                         std::vector<SurfaceList>& lists);
 
 void collect_surface_history(const ParticleStore& p, const std::vector<SurfaceList>& lists,
                              HistoryRecords& records);
@@ -35,8 +35,7 @@ struct SurfaceForceStats {
 
 template <class Law>
 SurfaceForceStats compute_surface_forces(ParticleStore& p, SurfaceSet& surfaces,
-                                         std::vector<SurfaceList>& lists, const PairTable& table,
-                                         double dt) {
+                                         std::vector<SurfaceList>& lists, const PairTable& table, double dt) {
   SurfaceForceStats stats;
   for (std::size_t s = 0; s < surfaces.size(); ++s) {
     Surface& surf = *surfaces[s];

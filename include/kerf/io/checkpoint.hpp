@@ -19,13 +19,13 @@ struct CheckpointMeta {
   std::int64_t step = 0;
   double time = 0.0;
   double dt = 0.0;
-  double list_time = 0.0;   ///< time of the last list build (tool poses of the lists)
+  double list_time = 0.0;  ///< time of the last list build (tool poses of the lists)
   std::int64_t next_gid = 0;
-  std::int64_t removed = 0;  ///< particles that left the domain so far
-  std::int64_t rebuilds = 0; ///< list rebuilds so far (a series.csv column)
+  std::int64_t removed = 0;      ///< particles that left the domain so far
+  std::int64_t rebuilds = 0;     ///< list rebuilds so far (a series.csv column)
   std::int64_t n_particles = 0;  ///< global count (filled by write/read)
   int ranks = 1;                 ///< rank count that wrote it (filled by write)
-  std::string deck_yaml;     ///< the resolved deck, for reference
+  std::string deck_yaml;         ///< the resolved deck, for reference
   std::string version;
 };
 
@@ -38,9 +38,8 @@ void write_checkpoint(const Comm& comm, const std::filesystem::path& file, Check
 /// Collective. Each rank reads an equal contiguous share of the particles into its owned
 /// range (ghosts cleared; mass, inv_mass, inv_inertia left for the caller to derive) and
 /// the history records that involve a particle of its share.
-CheckpointMeta read_checkpoint(const Comm& comm, const std::filesystem::path& file,
-                               ParticleStore& particles, HistoryRecords& pair_history,
-                               HistoryRecords& surface_history);
+CheckpointMeta read_checkpoint(const Comm& comm, const std::filesystem::path& file, ParticleStore& particles,
+                               HistoryRecords& pair_history, HistoryRecords& surface_history);
 
 /// Collective over `comm`. Only the attributes (step, time, deck, ...), no particles.
 CheckpointMeta read_checkpoint_meta(const Comm& comm, const std::filesystem::path& file);

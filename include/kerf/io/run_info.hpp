@@ -2,8 +2,8 @@
 // run.json: the resolved deck, version, ranks, timings and the model choices made.
 #include <filesystem>
 
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 namespace kerf {
 

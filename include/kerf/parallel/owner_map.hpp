@@ -21,8 +21,7 @@ class OwnerMap {
   int n_blocks() const { return block_dims_[0] * block_dims_[1] * block_dims_[2]; }
 
   int block_of_bin(const std::array<int, 3>& c) const {
-    return ((c[2] / block_bins_) * block_dims_[1] + c[1] / block_bins_) * block_dims_[0] +
-           c[0] / block_bins_;
+    return ((c[2] / block_bins_) * block_dims_[1] + c[1] / block_bins_) * block_dims_[0] + c[0] / block_bins_;
   }
   int owner_of_bin(const std::array<int, 3>& c) const {
     return block_owner_[static_cast<std::size_t>(block_of_bin(c))];

@@ -21,8 +21,8 @@ void pack_particles(ParticleStore& p, std::span<const std::uint32_t> idx, unsign
 void unpack_particles(ParticleStore& p, std::span<const std::uint32_t> slots, unsigned mask,
                       const std::byte* in);
 /// Copies the masked fields of entry src[k] onto entry dst[k].
-void copy_particles(ParticleStore& p, std::span<const std::uint32_t> src,
-                    std::span<const std::uint32_t> dst, unsigned mask);
+void copy_particles(ParticleStore& p, std::span<const std::uint32_t> src, std::span<const std::uint32_t> dst,
+                    unsigned mask);
 
 /// Appends raw bytes of trivially copyable values; the reader mirrors it.
 class ByteWriter {

@@ -13,11 +13,11 @@
 namespace kerf {
 
 struct PairList {
-  int stride = 0;                       ///< history doubles per pair
-  std::vector<std::uint32_t> order;     ///< local index of row k
-  std::vector<std::uint32_t> row_start; ///< order.size() + 1 offsets into partner
-  std::vector<std::uint32_t> partner;   ///< local index of the partner
-  std::vector<double> history;          ///< stride per pair, zero when not in contact
+  int stride = 0;                        ///< history doubles per pair
+  std::vector<std::uint32_t> order;      ///< local index of row k
+  std::vector<std::uint32_t> row_start;  ///< order.size() + 1 offsets into partner
+  std::vector<std::uint32_t> partner;    ///< local index of the partner
+  std::vector<double> history;           ///< stride per pair, zero when not in contact
 
   std::size_t n_pairs() const { return partner.size(); }
   double* hist(std::size_t pair) { return history.data() + pair * static_cast<std::size_t>(stride); }

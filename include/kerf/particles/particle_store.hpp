@@ -39,9 +39,9 @@ enum ParticleFlag : std::uint8_t {
 class ParticleStore {
  public:
   // --- fields (all of length size()) ---
-  std::vector<std::int64_t> gid;      ///< global id, unique over ranks, never reused
-  std::vector<std::int32_t> material; ///< index into the material table
-  std::vector<std::uint8_t> flags;    ///< ParticleFlag bits
+  std::vector<std::int64_t> gid;       ///< global id, unique over ranks, never reused
+  std::vector<std::int32_t> material;  ///< index into the material table
+  std::vector<std::uint8_t> flags;     ///< ParticleFlag bits
   std::vector<double> radius;
   std::vector<double> mass;
   std::vector<double> inv_mass;
@@ -70,8 +70,7 @@ class ParticleStore {
     visit(FieldInfo{"inv_inertia", kMigrate}, inv_inertia);
     visit(FieldInfo{"x", kGhostUpdate | kGhostBuild | kMigrate | kCheckpoint | kOutput}, x);
     visit(FieldInfo{"v", kGhostUpdate | kGhostBuild | kMigrate | kCheckpoint | kOutput}, v);
-    visit(FieldInfo{"omega", kGhostUpdate | kGhostBuild | kMigrate | kCheckpoint | kOutput},
-          omega);
+    visit(FieldInfo{"omega", kGhostUpdate | kGhostBuild | kMigrate | kCheckpoint | kOutput}, omega);
     visit(FieldInfo{"f", kMigrate | kCheckpoint | kOutput}, f);
     visit(FieldInfo{"torque", kMigrate | kCheckpoint}, torque);
     visit(FieldInfo{"x_list_ref", kGhostBuild | kMigrate | kCheckpoint}, x_list_ref);
@@ -91,9 +90,8 @@ class ParticleStore {
   void set_n_owned(std::size_t n) { n_owned_ = n; }
 
   /// Append one owned particle (before any ghosts exist). Returns its index.
-  std::size_t add_owned(std::int64_t gid, std::int32_t material, double radius, double mass,
-                        const Vec3& x, const Vec3& v = Vec3::Zero(),
-                        const Vec3& omega = Vec3::Zero());
+  std::size_t add_owned(std::int64_t gid, std::int32_t material, double radius, double mass, const Vec3& x,
+                        const Vec3& v = Vec3::Zero(), const Vec3& omega = Vec3::Zero());
 
   /// Keep the owned particles whose keep[i] is true, in order; ghosts are dropped.
   void compact_owned(std::span<const std::uint8_t> keep);

@@ -18,8 +18,8 @@ struct SphereRecord {
 };
 
 /// CSV with a header naming at least x, y, z and radius (any order, extra columns
-/// ignored); optional vx, vy, vz give initial velocities. InputError (at `key_path`) for a missing file, a bad header, a line that is
-/// not numeric, or a radius <= 0, naming the line.
+/// ignored); optional vx, vy, vz give initial velocities. InputError (at `key_path`) for a missing file, a
+/// bad header, a line that is not numeric, or a radius <= 0, naming the line.
 std::vector<SphereRecord> read_sphere_csv(const std::filesystem::path& file, const std::string& key_path);
 
 /// Global ids 0..n-1 in the order of a Morton curve over the box: particles near in space

@@ -28,9 +28,9 @@ struct OutputControl {
 };
 
 struct GuardLimits {
-  double max_overlap = 0.1;      ///< overlap / smaller radius
-  double initial_overlap = 0.05; ///< overlap / radius with surfaces at the start
-  double max_speed = 0.0;        ///< m/s (resolved, > 0)
+  double max_overlap = 0.1;       ///< overlap / smaller radius
+  double initial_overlap = 0.05;  ///< overlap / radius with surfaces at the start
+  double max_speed = 0.0;         ///< m/s (resolved, > 0)
 };
 
 struct BalanceControl {
@@ -44,7 +44,7 @@ struct TimeStepChoice {
   double dt = 0.0;
   double reference_time = 0.0;  ///< the law's critical time (Rayleigh time, sqrt(m/k))
   std::string reference_name;
-  double fraction = 0.0;        ///< dt / reference_time
+  double fraction = 0.0;  ///< dt / reference_time
   double max_fraction = 0.0;
   bool forced_unstable = false;
 };
@@ -75,10 +75,10 @@ struct Simulation {
 
   std::int64_t step = 0;
   double time = 0.0;
-  double list_time = 0.0;        ///< time of the last list build
-  std::int64_t next_gid = 0;     ///< next unused global id
-  std::int64_t n_global = 0;     ///< particles in the run now
-  std::int64_t removed = 0;      ///< particles that left the domain
+  double list_time = 0.0;     ///< time of the last list build
+  std::int64_t next_gid = 0;  ///< next unused global id
+  std::int64_t n_global = 0;  ///< particles in the run now
+  std::int64_t removed = 0;   ///< particles that left the domain
   std::int64_t rebuilds = 0;
 
   OutputControl output;
