@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <numbers>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "engine.hpp"
 #include "kerf/core/error.hpp"
@@ -141,6 +143,12 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
 
   // Growth: the growth region closed by temporary walls (not across periodic axes),
   // no gravity, strong drag, growth friction. Settling keeps the walls but the lid.
+  // Tools are set aside while the bed forms (a moving blade would plough through it)
+  // and put back at their deck positions afterwards.
+  std::vector<std::pair<std::size_t, std::unique_ptr<Surface>>> tools;
+  for (std::size_t k = 0; k < sim.surfaces.size(); ++k)
+    if (sim.surfaces[k]->is_tool()) tools.emplace_back(k, std::move(sim.surfaces[k]));
+  std::erase_if(sim.surfaces, [](const auto& sf) { return !sf; });
   const std::size_t n_deck_surfaces = sim.surfaces.size();
   for (int d = 0; d < 3; ++d) {
     if (sim.box.periodic[static_cast<std::size_t>(d)]) continue;
@@ -215,6 +223,8 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   p.clear_ghosts();
   sim.pair_list.clear();
   sim.surfaces.resize(n_deck_surfaces);
+  for (auto& [k, tool] : tools)
+    sim.surfaces.insert(sim.surfaces.begin() + static_cast<std::ptrdiff_t>(k), std::move(tool));
   sim.surface_lists.clear();
   sim.step = 0;
   sim.time = 0.0;

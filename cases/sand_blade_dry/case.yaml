@@ -5,7 +5,7 @@
 name: sand_blade_dry
 gravity: [0, 0, -9.81]
 domain:
-  lo: [-0.06, 0.0, 0.0]
+  lo: [-0.12, 0.0, 0.0]   # room for the bed face to slump under the blade
   hi: [0.20, 0.03, 0.09]
   periodic: [false, true, false]
 time:

@@ -9,6 +9,28 @@
 
 namespace kerf {
 
+namespace {
+
+std::vector<int> split_in_order(const std::vector<std::int64_t>& weight, int n_parts) {
+  const auto n = static_cast<int>(weight.size());
+  double total = 0.0;
+  for (const auto w : weight) total += static_cast<double>(1 + w);
+  std::vector<int> owner(weight.size(), 0);
+  double sum = 0.0;
+  int part = 0;
+  for (int b = 0; b < n; ++b) {
+    // Never leave fewer blocks than parts still to fill.
+    const int parts_left = n_parts - part - 1;
+    const bool full = sum >= total * (part + 1) / n_parts;
+    if (part < n_parts - 1 && (full || n - b <= parts_left)) ++part;
+    owner[static_cast<std::size_t>(b)] = part;
+    sum += static_cast<double>(1 + weight[static_cast<std::size_t>(b)]);
+  }
+  return owner;
+}
+
+}  // namespace
+
 std::vector<int> partition_blocks(const OwnerMap& map, const std::vector<std::int64_t>& weight, int n_parts) {
   const int n = map.n_blocks();
   std::vector<int> owner(static_cast<std::size_t>(n), 0);
@@ -42,6 +64,11 @@ std::vector<int> partition_blocks(const OwnerMap& map, const std::vector<std::in
   if (status != METIS_OK) throw Error("METIS_PartGraphKway failed with status " + std::to_string(status));
   for (int b = 0; b < n; ++b)
     owner[static_cast<std::size_t>(b)] = static_cast<int>(part[static_cast<std::size_t>(b)]);
+  // With few blocks per rank METIS may leave a part empty: then split the blocks in index
+  // order by cumulative weight instead, which gives every rank at least one block.
+  std::vector<int> count(static_cast<std::size_t>(n_parts), 0);
+  for (const int o : owner) ++count[static_cast<std::size_t>(o)];
+  if (std::find(count.begin(), count.end(), 0) != count.end()) owner = split_in_order(weight, n_parts);
   return owner;
 }
 

@@ -21,3 +21,8 @@ add_test(NAME bad_deck_set_bad_value
           ${WORK}/bad_set_bad_value --set materials.grain.friction=-2)
 set_tests_properties(bad_deck_set_unknown_key bad_deck_set_bad_value PROPERTIES LABELS regression
   TIMEOUT 60 ENVIRONMENT "${KERF_TEST_ENV}")
+
+# The deck reference in doc/ is generated from the schema and must match it.
+add_test(NAME deck_reference_in_sync
+  COMMAND ${SUPPORT}/deck_doc_check.sh $<TARGET_FILE:kerf> ${PROJECT_SOURCE_DIR}/doc/deck.md)
+set_tests_properties(deck_reference_in_sync PROPERTIES LABELS regression TIMEOUT 60 ENVIRONMENT "${KERF_TEST_ENV}")

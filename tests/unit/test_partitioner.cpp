@@ -45,6 +45,19 @@ void expect_valid(const std::vector<int>& owner, std::size_t n_blocks, int parts
   for (int r = 0; r < parts; ++r) EXPECT_GT(count[static_cast<std::size_t>(r)], 0) << "part " << r;
 }
 
+/// Valid, balanced below 1.1, measured consistently and reproducible on 2, 3, 4 parts.
+void expect_balanced_on_2_to_4_parts(const OwnerMap& map, const std::vector<std::int64_t>& w) {
+  for (const int parts : {2, 3, 4}) {
+    const std::vector<int> owner = partition_blocks(map, w, parts);
+    expect_valid(owner, static_cast<std::size_t>(map.n_blocks()), parts);
+    const double imb = imbalance_ref(owner, w, parts);
+    EXPECT_LT(imb, 1.1) << parts << " parts";
+    EXPECT_NEAR(partition_imbalance(owner, w, parts), imb, 1e-12) << parts << " parts";
+    // Deterministic: the same input gives the same map.
+    EXPECT_EQ(partition_blocks(map, w, parts), owner) << parts << " parts";
+  }
+}
+
 TEST(OwnerMap, BlockDimsRoundUp) {
   const OwnerMap map = block_map(8, 6, 5);
   ASSERT_EQ(map.grid().dims(), (std::array<int, 3>{8, 6, 5}));
@@ -57,15 +70,7 @@ TEST(OwnerMap, BlockDimsRoundUp) {
 TEST(Partitioner, UniformWeightsBalance) {
   const OwnerMap map = block_map(10, 10, 10);  // 5^3 = 125 blocks
   const std::vector<std::int64_t> w(static_cast<std::size_t>(map.n_blocks()), 10);
-  for (const int parts : {2, 3, 4}) {
-    const std::vector<int> owner = partition_blocks(map, w, parts);
-    expect_valid(owner, static_cast<std::size_t>(map.n_blocks()), parts);
-    const double imb = imbalance_ref(owner, w, parts);
-    EXPECT_LT(imb, 1.1) << parts << " parts";
-    EXPECT_NEAR(partition_imbalance(owner, w, parts), imb, 1e-12) << parts << " parts";
-    // Deterministic: the same input gives the same map.
-    EXPECT_EQ(partition_blocks(map, w, parts), owner) << parts << " parts";
-  }
+  expect_balanced_on_2_to_4_parts(map, w);
 }
 
 TEST(Partitioner, WeightsInBottomLayersBalance) {
@@ -75,13 +80,7 @@ TEST(Partitioner, WeightsInBottomLayersBalance) {
   std::vector<std::int64_t> w(static_cast<std::size_t>(map.n_blocks()), 0);
   for (int b = 0; b < map.n_blocks(); ++b)
     if (b / (4 * 4) < 3) w[static_cast<std::size_t>(b)] = 1000;
-  for (const int parts : {2, 3, 4}) {
-    const std::vector<int> owner = partition_blocks(map, w, parts);
-    expect_valid(owner, static_cast<std::size_t>(map.n_blocks()), parts);
-    const double imb = imbalance_ref(owner, w, parts);
-    EXPECT_LT(imb, 1.1) << parts << " parts";
-    EXPECT_NEAR(partition_imbalance(owner, w, parts), imb, 1e-12) << parts << " parts";
-  }
+  expect_balanced_on_2_to_4_parts(map, w);
 }
 
 TEST(Partitioner, PeriodicBoxBalances) {
@@ -115,6 +114,25 @@ TEST(Partitioner, FewerBlocksThanRanksIsInputError) {
   EXPECT_THROW(partition_blocks(map, w, 9), InputError);
   // As many blocks as ranks is accepted (only the balance of such a map is poor).
   EXPECT_NO_THROW(partition_blocks(map, w, 8));
+}
+
+}  // namespace
+}  // namespace kerf
+
+namespace kerf {
+namespace {
+
+// With only a few blocks per rank METIS can leave parts empty; every rank must still
+// get blocks (the in-order fallback split), for every part count up to the block count.
+TEST(Partitioner, FewBlocksPerRankLeaveNoRankEmpty) {
+  const OwnerMap map = block_map(4, 4, 4);  // 2^3 = 8 blocks
+  const std::vector<std::int64_t> w(static_cast<std::size_t>(map.n_blocks()), 1);
+  for (int parts = 2; parts <= map.n_blocks(); ++parts)
+    expect_valid(partition_blocks(map, w, parts), static_cast<std::size_t>(map.n_blocks()), parts);
+  const OwnerMap bigger = block_map(8, 8, 8);  // 64 blocks, parts 34-42 once left ranks empty
+  const std::vector<std::int64_t> w10(static_cast<std::size_t>(bigger.n_blocks()), 10);
+  for (int parts = 30; parts <= 44; ++parts)
+    expect_valid(partition_blocks(bigger, w10, parts), static_cast<std::size_t>(bigger.n_blocks()), parts);
 }
 
 }  // namespace

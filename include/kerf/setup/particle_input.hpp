@@ -22,8 +22,9 @@ struct SphereRecord {
 /// bad header, a line that is not numeric, or a radius <= 0, naming the line.
 std::vector<SphereRecord> read_sphere_csv(const std::filesystem::path& file, const std::string& key_path);
 
-/// Global ids 0..n-1 in the order of a Morton curve over the box: particles near in space
-/// get near ids, which keeps the id-ordered force loop cache friendly.
+/// Global ids 0..n-1 in layered cell order over the box (cells of about a diameter,
+/// thinnest layers slowest): particles near in space get near ids, which keeps the
+/// id-ordered force loop cache friendly.
 void assign_spatial_ids(std::vector<SphereRecord>& spheres, const Box& box);
 
 }  // namespace kerf
