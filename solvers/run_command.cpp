@@ -21,6 +21,32 @@ namespace kerf {
 
 namespace {
 
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+/// Particle material ids in a checkpoint index the materials of the deck that wrote
+/// it, in deck order: a deck that renames, reorders or drops materials would silently
+/// change what they mean. New materials may be appended.
+void check_checkpoint_materials(const std::filesystem::path& file, const std::string& checkpoint_deck,
+                                const MaterialTable& materials) {
+  std::vector<std::string> then;
+  try {
+    const YAML::Node root = YAML::Load(checkpoint_deck);
+    for (const auto& kv : root["materials"]) then.push_back(kv.first.as<std::string>());
+  } catch (const YAML::Exception&) {
+    return;  // no readable deck stored: nothing to compare against
+  }
+  const std::vector<std::string> now = materials.names();
+  if (then.size() <= now.size() && std::equal(then.begin(), then.end(), now.begin())) return;
+  throw InputError("materials",
+                   "the checkpoint " + file.string() + " was written with the materials [" + joined(then) +
+                       "] in this order, this deck has [" + joined(now) +
+                       "]: keep the checkpoint's materials and their order (new ones may follow)");
+}
+
 std::string yaml_text(const YAML::Node& node) {
   YAML::Emitter e;
   e << node;
@@ -184,6 +210,7 @@ int run_command(const RunOptions& opts) {
   const std::filesystem::path restart = resolve_restart(opts, out);
   const bool resumed = !restart.empty();
   if (resumed) {
+    check_checkpoint_materials(restart, read_checkpoint_meta(comm, restart).deck_yaml, sim.materials);
     sim.pair_records.stride = sim.surface_records.stride = sim.history_stride;
     const CheckpointMeta meta =
         read_checkpoint(comm, restart, sim.particles, sim.pair_records, sim.surface_records);

@@ -55,3 +55,11 @@ set_tests_properties(load_balance_bed30_np4 PROPERTIES LABELS mpi FIXTURES_SETUP
 add_test(NAME load_balance_bed30_np4_below_1.1
   COMMAND ${SUPPORT}/json_check.sh ${WORK}/balance_np4/run.json "j['run']['particle_count_imbalance'] < 1.1")
 set_tests_properties(load_balance_bed30_np4_below_1.1 PROPERTIES LABELS mpi FIXTURES_REQUIRED balance)
+
+# A restart whose deck reorders the materials would silently change particle materials:
+# it must be refused (exit 2) before anything is read or written.
+add_test(NAME restart_with_reordered_materials_refused
+  COMMAND ${SUPPORT}/bad_deck_check.sh $<TARGET_FILE:kerf> ${PROJECT_SOURCE_DIR}/tests/regression/restart_swapped_materials.yaml
+          ${WORK}/restart_swapped --restart ${WORK}/restart_full/checkpoint/ckpt_000000001000.h5)
+set_tests_properties(restart_with_reordered_materials_refused PROPERTIES LABELS mpi FIXTURES_REQUIRED restart
+  ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 60)
