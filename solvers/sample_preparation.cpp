@@ -124,11 +124,11 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
             std::to_string(spec.lo.z() + (spec.hi.z() - spec.lo.z()) * solid / kGrowthSolidFraction));
   const std::int64_t count = sphere_count_for_porosity(spec);
   const double scale0 = std::min(0.9, std::cbrt(0.05 / growth_solid));
-  if (sim.comm.root()) {
+  sim.comm.on_root([&] {
     auto spheres = place_spheres(growth, scale0, count);
     assign_spatial_ids(spheres, sim.box);
     for (const auto& s : spheres) sim.particles.add_owned(s.gid, mat, scale0 * s.radius, 1.0, s.x);
-  }
+  });
   sim.n_global = sim.comm.sum(static_cast<std::int64_t>(sim.particles.n_owned()));
   sim.next_gid = sim.n_global;
   derive_particle_masses(sim);

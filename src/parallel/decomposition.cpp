@@ -68,7 +68,7 @@ std::vector<std::int64_t> Decomposition::block_weights(const ParticleStore& p, s
 
 void Decomposition::repartition(const std::vector<std::int64_t>& weights) {
   std::vector<int> owner;
-  if (comm_.root()) owner = partition_blocks(map_, weights, comm_.size());
+  comm_.on_root([&] { owner = partition_blocks(map_, weights, comm_.size()); });
   comm_.broadcast(owner);
   map_.assign(std::move(owner));
   build_bin_targets();

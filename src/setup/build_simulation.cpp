@@ -226,7 +226,7 @@ void load_particles_from_file(const Deck& deck, Simulation& sim) {
   } else {
     std::vector<SphereRecord> spheres;
     std::string error;
-    if (sim.comm.root()) spheres = read_sphere_csv(file, key);
+    sim.comm.on_root([&] { spheres = read_sphere_csv(file, key); });
     // Rank 0 validated the file; the others learn the count.
     std::int64_t n = static_cast<std::int64_t>(spheres.size());
     n = sim.comm.sum(n);

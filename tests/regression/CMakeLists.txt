@@ -11,6 +11,12 @@ foreach(deck ${bad_decks})
     COMMAND ${SUPPORT}/bad_deck_check.sh $<TARGET_FILE:kerf> ${deck} ${WORK}/bad_${case})
   set_tests_properties(bad_deck_${case} PROPERTIES LABELS regression TIMEOUT 60
     ENVIRONMENT "${KERF_TEST_ENV}")
+  # The same on 2 ranks: an error found on one rank (e.g. rank 0 reading the file)
+  # must stop every rank with exit code 2, never leave one waiting.
+  add_test(NAME bad_deck_${case}_np2
+    COMMAND ${SUPPORT}/bad_deck_check.sh $<TARGET_FILE:kerf> ${deck} ${WORK}/bad_${case}_np2)
+  set_tests_properties(bad_deck_${case}_np2 PROPERTIES LABELS "regression;mpi" TIMEOUT 90 PROCESSORS 2
+    ENVIRONMENT "${KERF_TEST_ENV};KERF_LAUNCH=${MPIEXEC_EXECUTABLE} --oversubscribe -np 2")
 endforeach()
 # Overrides from the command line are checked like deck keys.
 add_test(NAME bad_deck_set_unknown_key

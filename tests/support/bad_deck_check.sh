@@ -9,7 +9,9 @@ expect=$(sed -n '1s/^# expect: //p' "$deck")
 [ -n "$expect" ] || { echo "no '# expect:' line in $deck"; exit 1; }
 rm -rf "$out" && mkdir -p "$out"
 echo "earlier results" > "$out/series.csv"
-stderr=$("$kerf" run "$deck" --out "$out" -q "$@" 2>&1 >/dev/null)
+# KERF_LAUNCH (e.g. "mpirun -np 2") runs it on several ranks: no rank may be left waiting.
+# shellcheck disable=SC2086
+stderr=$(timeout 60 ${KERF_LAUNCH:-} "$kerf" run "$deck" --out "$out" -q "$@" 2>&1 >/dev/null)
 rc=$?
 echo "$stderr"
 [ "$rc" -eq 2 ] || { echo "FAIL: exit code $rc, expected 2 (input error)"; exit 1; }

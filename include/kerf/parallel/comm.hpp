@@ -4,7 +4,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
+
+#include "kerf/core/error.hpp"
 
 namespace kerf {
 
@@ -35,6 +38,28 @@ class Comm {
     MPI_Bcast(&n, 1, MPI_UINT64_T, root, comm_);
     v.resize(n);
     if (n) MPI_Bcast(v.data(), static_cast<int>(n * sizeof(T)), MPI_BYTE, root, comm_);
+  }
+  /// Runs f on the root only. An InputError there is rethrown on every rank, so no rank
+  /// is left waiting in a collective that the root never reaches.
+  template <class F>
+  void on_root(F&& f) const {
+    std::vector<char> key, message;
+    if (root()) {
+      try {
+        f();
+      } catch (const InputError& e) {
+        const std::string what = e.what();
+        const std::string& path = e.key_path();
+        key.assign(path.begin(), path.end());
+        const std::size_t skip = path.empty() ? 0 : path.size() + 2;  // "key: message"
+        message.assign(what.begin() + static_cast<std::ptrdiff_t>(skip), what.end());
+        if (message.empty()) message.push_back(' ');
+      }
+    }
+    broadcast(key);
+    broadcast(message);
+    if (!message.empty())
+      throw InputError(std::string(key.begin(), key.end()), std::string(message.begin(), message.end()));
   }
   /// Every rank sends bytes[r] to rank r; returns what each rank sent to this one.
   std::vector<std::vector<std::byte>> all_to_all(const std::vector<std::vector<std::byte>>& bytes) const;
