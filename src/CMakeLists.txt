@@ -36,3 +36,8 @@ kerf_add_module(setup
           setup/sample_generator.cpp
   DEPENDS kerf_geometry kerf_neighbor kerf_parallel kerf_io)
 vtk_module_autoinit(TARGETS kerf_io MODULES ${VTK_LIBRARIES})
+
+# Pore pressure on a PETSc DMDA grid; knows nothing of particles.
+kerf_add_module(fluid
+  SOURCES fluid/pressure_grid.cpp
+  DEPENDS kerf_core PkgConfig::PETSC MPI::MPI_CXX)

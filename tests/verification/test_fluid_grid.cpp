@@ -1,0 +1,117 @@
+// Verification of the pore-pressure grid alone (no particles), on any rank count:
+// - Terzaghi 1D consolidation: a column under an instantaneous load, drained at the top,
+//   impermeable at the bottom. U(T) = 1 - mean excess pressure / initial excess must
+//   match U = 1 - sum_m 2/M^2 exp(-M^2 T), M = pi (2m + 1) / 2, T = c_v t / H^2, within
+//   1% at T = 0.05, 0.2, 0.5, 1.0.
+// - Undrained uniform compression (no-flow faces): p - p0 = -eps_v / (n beta_f) within 1%.
+// - Steady flow through two layers whose permeabilities differ by 1e8: the pressure
+//   profile of the series resistance, to solver tolerance.
+#include <gtest/gtest.h>
+#include <petscsys.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "kerf/fluid/pressure_grid.hpp"
+
+namespace kerf {
+namespace {
+
+double terzaghi_u(double time_factor) {
+  double sum = 0.0;
+  for (int m = 0; m < 500; ++m) {
+    const double big_m = std::numbers::pi * (2 * m + 1) / 2.0;
+    sum += 2.0 / (big_m * big_m) * std::exp(-big_m * big_m * time_factor);
+  }
+  return 1.0 - sum;
+}
+
+TEST(Terzaghi, DegreeOfConsolidationMatchesSeries) {
+  constexpr int kCells = 200;
+  constexpr double kHeight = 1.0, kMu = 1.0e-3, kKappa = 1.0e-12, kStorage = 1.0e-9;  // c_v = 1 m^2/s
+  const double c_v = kKappa / (kMu * kStorage);
+  FluidGridSpec spec;
+  spec.cells = {1, 1, kCells};
+  spec.cell_size = kHeight / kCells;
+  spec.viscosity = kMu;
+  spec.faces[5] = {FluidFaceBC::Kind::Pressure, 0.0};  // drained top (excess pressure 0)
+  PressureGrid grid(PETSC_COMM_WORLD, spec);
+  grid.set(FluidField::Permeability, [&](int, int, int) { return kKappa; });
+  grid.set(FluidField::Storage, [&](int, int, int) { return kStorage; });
+  grid.set(FluidField::Source, [](int, int, int) { return 0.0; });
+  constexpr double kP0 = 1.0e5;
+  grid.set(FluidField::Pressure, [&](int, int, int) { return kP0; });
+  const double volume = kHeight * spec.cell_size * spec.cell_size;
+
+  const double dt = 1.0e-4 * kHeight * kHeight / c_v;
+  double t = 0.0;
+  for (const double target : {0.05, 0.2, 0.5, 1.0}) {
+    const double t_end = target * kHeight * kHeight / c_v;
+    while (t < t_end - 0.5 * dt) {
+      grid.step(dt);
+      t += dt;
+    }
+    const double u = 1.0 - grid.integral(FluidField::Pressure) / (kP0 * volume);
+    const double ref = terzaghi_u(target);
+    EXPECT_NEAR(u, ref, 0.01 * ref) << "T = " << target;
+    if (PetscGlobalRank == 0)
+      std::printf("T = %.2f: U = %.5f, series %.5f (error %.2e)\n", target, u, ref, std::abs(u - ref) / ref);
+  }
+}
+
+TEST(FluidGrid, UndrainedCompressionRaisesPressureByStrainOverStorage) {
+  constexpr double kPorosity = 0.4, kBetaWater = 4.5e-10, kRate = -1.0e-3;  // compression, 1/s
+  FluidGridSpec spec;
+  spec.cells = {6, 5, 4};
+  spec.cell_size = 0.01;
+  PressureGrid grid(PETSC_COMM_WORLD, spec);  // all faces no-flow
+  grid.set(FluidField::Permeability, [](int, int, int) { return 1.0e-11; });
+  grid.set(FluidField::Storage, [&](int, int, int) { return kPorosity * kBetaWater; });
+  grid.set(FluidField::Source, [&](int, int, int) { return kRate; });
+  constexpr double kP0 = 1.0e5;
+  grid.set(FluidField::Pressure, [&](int, int, int) { return kP0; });
+  const double dt = 1.0e-3;
+  for (int n = 0; n < 1000; ++n) grid.step(dt);
+  const double eps_v = kRate * 1000 * dt;
+  const double expected = -eps_v / (kPorosity * kBetaWater);
+  grid.visit(FluidField::Pressure, [&](int i, int j, int k, double p) {
+    EXPECT_NEAR(p - kP0, expected, 0.01 * expected) << "cell " << i << " " << j << " " << k;
+  });
+}
+
+TEST(FluidGrid, SteadyFlowThroughLayersWithContrast1e8) {
+  constexpr int kCells = 40;
+  constexpr double kLength = 0.4, kMu = 1.0e-3, kOpen = 1.0e-10, kTight = 1.0e-18, kPin = 3.0e5;
+  FluidGridSpec spec;
+  spec.cells = {2, 2, kCells};
+  spec.cell_size = kLength / kCells;
+  spec.viscosity = kMu;
+  spec.faces[4] = {FluidFaceBC::Kind::Pressure, kPin};
+  spec.faces[5] = {FluidFaceBC::Kind::Pressure, 0.0};
+  PressureGrid grid(PETSC_COMM_WORLD, spec);
+  const auto kappa = [&](int k) { return k < kCells / 2 ? kOpen : kTight; };
+  grid.set(FluidField::Permeability, [&](int, int, int k) { return kappa(k); });
+  grid.set(FluidField::Storage, [](int, int, int) { return 0.0; });  // steady: no storage
+  grid.set(FluidField::Source, [](int, int, int) { return 0.0; });
+  grid.set(FluidField::Pressure, [](int, int, int) { return 0.0; });
+  grid.step(1.0);
+  // Darcy flux through the series resistance mu (L/2 / k_open + L/2 / k_tight).
+  const double half = 0.5 * kLength;
+  const double flux = kPin / (kMu * (half / kOpen + half / kTight));
+  grid.visit(FluidField::Pressure, [&](int, int, int k, double p) {
+    const double z = (k + 0.5) * spec.cell_size;
+    const double exact = z < half ? kPin - flux * kMu * z / kOpen : flux * kMu * (kLength - z) / kTight;
+    EXPECT_NEAR(p, exact, 1e-6 * kPin) << "cell " << k;
+  });
+}
+
+}  // namespace
+}  // namespace kerf
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  PetscInitialize(&argc, &argv, nullptr, nullptr);
+  const int result = RUN_ALL_TESTS();
+  PetscFinalize();
+  return result;
+}
