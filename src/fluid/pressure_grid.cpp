@@ -1,5 +1,7 @@
 #include "kerf/fluid/pressure_grid.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "kerf/core/error.hpp"
@@ -44,6 +46,8 @@ PressureGrid::PressureGrid(MPI_Comm comm, const FluidGridSpec& spec) : spec_(spe
 }
 
 PressureGrid::~PressureGrid() {
+  SNESDestroy(&snes_);
+  for (::Vec* v : {&lower_, &upper_, &residual_}) VecDestroy(v);
   KSPDestroy(&ksp_);
   MatDestroy(&a_);
   for (::Vec* v : {&kappa_, &storage_, &source_, &pressure_, &rhs_}) VecDestroy(v);
@@ -169,8 +173,87 @@ void PressureGrid::assemble(double dt) {
   check(MatAssemblyEnd(a_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
 }
 
+void PressureGrid::set_vapour_pressure(double p_v) {
+  bounded_ = true;
+  vapour_pressure_ = p_v;
+  if (snes_ != nullptr) {
+    check(VecSet(lower_, p_v), "VecSet");
+    return;
+  }
+  MPI_Comm comm = PETSC_COMM_WORLD;
+  check(PetscObjectGetComm(reinterpret_cast<PetscObject>(da_), &comm), "PetscObjectGetComm");
+  for (::Vec* v : {&lower_, &upper_, &residual_}) check(DMCreateGlobalVector(da_, v), "DMCreateGlobalVector");
+  check(VecSet(lower_, p_v), "VecSet");
+  check(VecSet(upper_, PETSC_INFINITY), "VecSet");
+  check(SNESCreate(comm, &snes_), "SNESCreate");
+  check(SNESSetOptionsPrefix(snes_, "fluid_"), "SNESSetOptionsPrefix");
+  check(SNESSetType(snes_, SNESVINEWTONRSLS), "SNESSetType");
+  check(SNESSetFunction(snes_, residual_, &PressureGrid::residual, this), "SNESSetFunction");
+  check(SNESSetJacobian(snes_, a_, a_, &PressureGrid::jacobian, this), "SNESSetJacobian");
+  check(SNESVISetVariableBounds(snes_, lower_, upper_), "SNESVISetVariableBounds");
+  // The problem is linear away from the bound: tight tolerances cost one or two Newton
+  // steps per change of the active set.
+  check(SNESSetTolerances(snes_, 1e-50, 1e-12, 1e-14, 50, 1000), "SNESSetTolerances");
+  KSP inner = nullptr;
+  check(SNESGetKSP(snes_, &inner), "SNESGetKSP");
+  check(KSPSetTolerances(inner, 1e-12, 1e-50, PETSC_DEFAULT, 10000), "KSPSetTolerances");
+  check(SNESSetFromOptions(snes_), "SNESSetFromOptions");
+}
+
+// r = A p - b: the assembled linear system; the bound makes it a complementarity problem.
+PetscErrorCode PressureGrid::residual(SNES, ::Vec p, ::Vec r, void* ctx) {
+  auto* self = static_cast<PressureGrid*>(ctx);
+  PetscCall(MatMult(self->a_, p, r));
+  PetscCall(VecAXPY(r, -1.0, self->rhs_));
+  return 0;
+}
+
+PetscErrorCode PressureGrid::jacobian(SNES, ::Vec, Mat, Mat, void*) { return 0; }  // A is constant
+
+int PressureGrid::solve_bounded() {
+  // Start from the old pressure projected onto the bound. Converged when the residual
+  // is 1e-12 of the right-hand side: a relative test alone chases rounding once the
+  // first residual is already small.
+  check(VecPointwiseMax(pressure_, pressure_, lower_), "VecPointwiseMax");
+  PetscReal rhs_norm = 0.0;
+  check(VecNorm(rhs_, NORM_2, &rhs_norm), "VecNorm");
+  check(SNESSetTolerances(snes_, 1e-12 * rhs_norm, 1e-12, 1e-14, 50, 1000), "SNESSetTolerances");
+  check(SNESSolve(snes_, nullptr, pressure_), "SNESSolve");
+  SNESConvergedReason reason;
+  check(SNESGetConvergedReason(snes_, &reason), "SNESGetConvergedReason");
+  if (reason < 0)
+    throw Error(std::string("fluid: the cavitation-bounded pressure solve did not converge (") +
+                SNESConvergedReasons[reason] + "); try -fluid_snes_monitor to see why");
+  PetscInt its = 0;
+  check(SNESGetLinearSolveIterations(snes_, &its), "SNESGetLinearSolveIterations");
+  return static_cast<int>(its);
+}
+
+double PressureGrid::cavitated_volume() const {
+  if (!bounded_) return 0.0;
+  PetscInt x0, y0, z0, nx, ny, nz;
+  check(DMDAGetCorners(da_, &x0, &y0, &z0, &nx, &ny, &nz), "DMDAGetCorners");
+  const PetscScalar*** p = nullptr;
+  check(DMDAVecGetArrayRead(da_, pressure_, &p), "DMDAVecGetArrayRead");
+  double count = 0.0;
+  // Held at the bound: within a hair of p_v (the solver places active cells exactly).
+  const double tol = 1e-9 * std::max(1.0, std::abs(vapour_pressure_));
+  for (PetscInt k = z0; k < z0 + nz; ++k)
+    for (PetscInt j = y0; j < y0 + ny; ++j)
+      for (PetscInt i = x0; i < x0 + nx; ++i)
+        if (p[k][j][i] <= vapour_pressure_ + tol) count += 1.0;
+  check(DMDAVecRestoreArrayRead(da_, pressure_, &p), "DMDAVecRestoreArrayRead");
+  double total = 0.0;
+  MPI_Comm comm = PETSC_COMM_WORLD;
+  check(PetscObjectGetComm(reinterpret_cast<PetscObject>(da_), &comm), "PetscObjectGetComm");
+  MPI_Allreduce(&count, &total, 1, MPI_DOUBLE, MPI_SUM, comm);
+  const double h = spec_.cell_size;
+  return total * h * h * h;
+}
+
 int PressureGrid::step(double dt) {
   assemble(dt);
+  if (bounded_) return solve_bounded();
   check(KSPSetOperators(ksp_, a_, a_), "KSPSetOperators");
   check(KSPSolve(ksp_, rhs_, pressure_), "KSPSolve");
   KSPConvergedReason reason;

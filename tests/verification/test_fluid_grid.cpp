@@ -6,6 +6,9 @@
 // - Undrained uniform compression (no-flow faces): p - p0 = -eps_v / (n beta_f) within 1%.
 // - Steady flow through two layers whose permeabilities differ by 1e8: the pressure
 //   profile of the series resistance, to solver tolerance.
+// - Cavitation: a fast-dilating sample at 0 m and 100 m water depth clamps at the vapour
+//   pressure; the pressure deficit scales with p0 - p_v; with a drained face only the
+//   far part cavitates.
 #include <gtest/gtest.h>
 #include <petscsys.h>
 
@@ -103,6 +106,65 @@ TEST(FluidGrid, SteadyFlowThroughLayersWithContrast1e8) {
     const double exact = z < half ? kPin - flux * kMu * z / kOpen : flux * kMu * (kLength - z) / kTight;
     EXPECT_NEAR(p, exact, 1e-6 * kPin) << "cell " << k;
   });
+}
+
+struct DilationResult {
+  double deficit = 0.0;    ///< integral of (p0 - p) dV
+  double cavitated = 0.0;  ///< cavitated volume
+  double volume = 0.0;
+  double min_p = 1e300, max_p = -1e300;
+};
+
+/// A 4 x 4 x 8 block dilating at 1e-2 1/s for 0.1 s; without the bound the pressure
+/// would fall by 2.8 MPa. `drained_top` keeps p0 on the top face.
+DilationResult dilate(double p0, bool drained_top) {
+  constexpr double kVapour = 2300.0, kStorage = 0.4 * 4.5e-10, kRate = 1.0e-2;
+  FluidGridSpec spec;
+  spec.cells = {4, 4, 8};
+  spec.cell_size = 0.005;
+  if (drained_top) spec.faces[5] = {FluidFaceBC::Kind::Pressure, p0};
+  PressureGrid grid(PETSC_COMM_WORLD, spec);
+  grid.set_vapour_pressure(kVapour);
+  grid.set(FluidField::Permeability, [](int, int, int) { return 1.0e-14; });
+  grid.set(FluidField::Storage, [&](int, int, int) { return kStorage; });
+  grid.set(FluidField::Source, [&](int, int, int) { return kRate; });
+  grid.set(FluidField::Pressure, [&](int, int, int) { return p0; });
+  for (int n = 0; n < 100; ++n) grid.step(1.0e-3);
+  DilationResult r;
+  r.volume = 4 * 4 * 8 * std::pow(spec.cell_size, 3);
+  r.deficit = p0 * r.volume - grid.integral(FluidField::Pressure);
+  r.cavitated = grid.cavitated_volume();
+  grid.visit(FluidField::Pressure, [&](int, int, int, double p) {
+    r.min_p = std::min(r.min_p, p);
+    r.max_p = std::max(r.max_p, p);
+  });
+  double lo = r.min_p, hi = r.max_p;
+  MPI_Allreduce(&lo, &r.min_p, 1, MPI_DOUBLE, MPI_MIN, PETSC_COMM_WORLD);
+  MPI_Allreduce(&hi, &r.max_p, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  return r;
+}
+
+TEST(FluidGrid, CavitationClampsAtVapourPressureAndDepthSetsTheDeficit) {
+  constexpr double kVapour = 2300.0, kAtm = 101325.0;
+  const double p_shallow = kAtm, p_deep = kAtm + 1000.0 * 9.81 * 100.0;
+  const DilationResult a = dilate(p_shallow, false), b = dilate(p_deep, false);
+  for (const DilationResult* r : {&a, &b}) {
+    EXPECT_NEAR(r->min_p, kVapour, 1e-6 * kAtm);  // held at the bound, never below
+    EXPECT_NEAR(r->max_p, kVapour, 1e-6 * kAtm);  // no flow in: all of it cavitates
+    EXPECT_NEAR(r->cavitated, r->volume, 1e-12);
+  }
+  // The suction available is p0 - p_v: deeper water, proportionally more.
+  EXPECT_NEAR(b.deficit / a.deficit, (p_deep - kVapour) / (p_shallow - kVapour),
+              0.01 * b.deficit / a.deficit);
+}
+
+TEST(FluidGrid, DrainedFaceLimitsCavitationToTheFarPart) {
+  constexpr double kVapour = 2300.0, kAtm = 101325.0;
+  const DilationResult r = dilate(kAtm, true);
+  EXPECT_GE(r.min_p, kVapour - 1e-6 * kAtm);
+  EXPECT_GT(r.cavitated, 0.0);
+  EXPECT_LT(r.cavitated, r.volume);
+  EXPECT_LT(r.max_p, kAtm);  // every cell dilates below ambient
 }
 
 }  // namespace

@@ -9,8 +9,13 @@
 // the boundary face (half a cell from the centre). The linear solver is a PETSc KSP,
 // configured from the options database (prefix `fluid_`, e.g. -fluid_ksp_type cg
 // -fluid_pc_type gamg -fluid_ksp_monitor).
+//
+// Cavitation: with a vapour pressure set, p >= p_v is imposed as a bound and each step
+// is solved as a variational inequality (PETSc SNES, reduced-space active set,
+// -fluid_snes_* options); cells held at the bound are the cavitated ones.
 #include <petscdmda.h>
 #include <petscksp.h>
+#include <petscsnes.h>
 
 #include <array>
 #include <functional>
@@ -53,16 +58,27 @@ class PressureGrid {
   int step(double dt);
   /// Sum over all cells of field * cell volume (collective).
   double integral(FluidField field) const;
+  /// Imposes p >= p_v [Pa absolute] from the next step on (cavitation).
+  void set_vapour_pressure(double p_v);
+  /// Volume of the cells held at the vapour pressure after the last step [m^3] (collective).
+  double cavitated_volume() const;
 
  private:
   ::Vec vec(FluidField f) const;
   void assemble(double dt);
+  int solve_bounded();
+  static PetscErrorCode residual(SNES snes, ::Vec p, ::Vec r, void* ctx);
+  static PetscErrorCode jacobian(SNES snes, ::Vec p, Mat a, Mat pre, void* ctx);
 
   FluidGridSpec spec_;
   DM da_ = nullptr;
   ::Vec kappa_ = nullptr, storage_ = nullptr, source_ = nullptr, pressure_ = nullptr, rhs_ = nullptr;
   Mat a_ = nullptr;
   KSP ksp_ = nullptr;
+  bool bounded_ = false;
+  double vapour_pressure_ = 0.0;
+  SNES snes_ = nullptr;
+  ::Vec lower_ = nullptr, upper_ = nullptr, residual_ = nullptr;
 };
 
 }  // namespace kerf
