@@ -99,11 +99,14 @@ double PressureGrid::integral(FluidField field) const {
   return sum * h * h * h;
 }
 
-// Volume-integrated backward Euler for cell a with neighbours b:
-//   (S V/dt) p_a + sum_b T_ab (p_a - p_b) + sum_faces T_f (p_a - p_f) = (S V/dt) p_a^old - q V + inflow,
+// Volume-integrated backward Euler for cell a with neighbours b (outflow positive):
+//   (S V/dt) p_a + sum_b T_ab (p_a - p_b + rho_w g.(x_b - x_a))
+//                + sum_faces T_f (p_a - p_f + rho_w g.(x_f - x_a)) = (S V/dt) p_a^old - q V + inflow,
 // T_ab = h kappa_ab / mu (face area h^2 over distance h), T_f = 2 h kappa_a / mu.
 void PressureGrid::assemble(double dt) {
   const double h = spec_.cell_size, volume = h * h * h, mu = spec_.viscosity;
+  const double rho_g = spec_.water_density;
+  const Vec3& g = spec_.gravity;
   const auto& cells = spec_.cells;
   ::Vec kappa_local = nullptr;
   check(DMGetLocalVector(da_, &kappa_local), "DMGetLocalVector");
@@ -138,10 +141,15 @@ void PressureGrid::assemble(double dt) {
             const PetscInt nb = at[d] + step;
             if (nb < 0 || nb >= cells[static_cast<std::size_t>(d)]) {
               const FluidFaceBC& bc = spec_.faces[static_cast<std::size_t>(2 * d + side)];
-              if (bc.kind == FluidFaceBC::Kind::Pressure) {
+              if (bc.kind == FluidFaceBC::Kind::Pressure || bc.kind == FluidFaceBC::Kind::Ambient) {
+                Vec3 face = centre(i, j, k);
+                face[d] += 0.5 * static_cast<double>(step) * h;
+                const double p_face = bc.kind == FluidFaceBC::Kind::Pressure
+                                          ? bc.value
+                                          : spec_.hydrostatic.pressure_at(face, g, rho_g);
                 const double t = 2.0 * h * kap[k][j][i] / mu;
                 diag += t;
-                b += t * bc.value;
+                b += t * (p_face - rho_g * g[d] * 0.5 * static_cast<double>(step) * h);
               } else if (bc.kind == FluidFaceBC::Kind::Inflow) {
                 b += bc.value * h * h;
               }
@@ -151,6 +159,7 @@ void PressureGrid::assemble(double dt) {
             o[d] = nb;
             const double t = h * harmonic(kap[k][j][i], kap[o[2]][o[1]][o[0]]) / mu;
             diag += t;
+            b -= t * rho_g * g[d] * static_cast<double>(step) * h;
             col[n].i = o[0];
             col[n].j = o[1];
             col[n].k = o[2];
@@ -249,6 +258,12 @@ double PressureGrid::cavitated_volume() const {
   MPI_Allreduce(&count, &total, 1, MPI_DOUBLE, MPI_SUM, comm);
   const double h = spec_.cell_size;
   return total * h * h * h;
+}
+
+Vec3 PressureGrid::centre(PetscInt i, PetscInt j, PetscInt k) const {
+  const double h = spec_.cell_size;
+  return spec_.lo +
+         h * Vec3(static_cast<double>(i) + 0.5, static_cast<double>(j) + 0.5, static_cast<double>(k) + 0.5);
 }
 
 int PressureGrid::step(double dt) {

@@ -6,6 +6,8 @@
 // - Undrained uniform compression (no-flow faces): p - p0 = -eps_v / (n beta_f) within 1%.
 // - Steady flow through two layers whose permeabilities differ by 1e8: the pressure
 //   profile of the series resistance, to solver tolerance.
+// - Still water: with gravity and ambient (hydrostatic) faces the steady pressure is
+//   hydrostatic at every cell, and a hydrostatic column with one open face stays at rest.
 // - Cavitation: a fast-dilating sample at 0 m and 100 m water depth clamps at the vapour
 //   pressure; the pressure deficit scales with p0 - p_v; with a drained face only the
 //   far part cavitates.
@@ -105,6 +107,50 @@ TEST(FluidGrid, SteadyFlowThroughLayersWithContrast1e8) {
     const double z = (k + 0.5) * spec.cell_size;
     const double exact = z < half ? kPin - flux * kMu * z / kOpen : flux * kMu * (kLength - z) / kTight;
     EXPECT_NEAR(p, exact, 1e-6 * kPin) << "cell " << k;
+  });
+}
+
+FluidGridSpec still_water_spec(bool all_faces_open) {
+  FluidGridSpec spec;
+  spec.cells = {3, 3, 10};
+  spec.cell_size = 0.01;
+  spec.gravity = Vec3(0.0, 0.0, -9.81);
+  // 30 m of water above the top of the grid (z = 0.1 m).
+  spec.hydrostatic.x_ref = Vec3(0.0, 0.0, 0.1);
+  spec.hydrostatic.p_ref = 101325.0 + 1000.0 * 9.81 * 30.0;
+  for (int f = 0; f < 6; ++f)
+    if (all_faces_open || f == 5) spec.faces[static_cast<std::size_t>(f)] = {FluidFaceBC::Kind::Ambient, 0.0};
+  return spec;
+}
+
+double hydrostatic_at(const FluidGridSpec& spec, int i, int j, int k) {
+  const Vec3 x = spec.lo + spec.cell_size * Vec3(i + 0.5, j + 0.5, k + 0.5);
+  return spec.hydrostatic.pressure_at(x, spec.gravity, spec.water_density);
+}
+
+TEST(FluidGrid, AmbientFacesGiveHydrostaticPressure) {
+  const FluidGridSpec spec = still_water_spec(true);
+  PressureGrid grid(PETSC_COMM_WORLD, spec);
+  grid.set(FluidField::Permeability, [](int, int, int k) { return k < 5 ? 1.0e-11 : 1.0e-13; });
+  grid.set(FluidField::Storage, [](int, int, int) { return 0.0; });
+  grid.set(FluidField::Source, [](int, int, int) { return 0.0; });
+  grid.set(FluidField::Pressure, [](int, int, int) { return 0.0; });
+  grid.step(1.0);
+  grid.visit(FluidField::Pressure, [&](int i, int j, int k, double p) {
+    EXPECT_NEAR(p, hydrostatic_at(spec, i, j, k), 1e-9 * spec.hydrostatic.p_ref) << i << " " << j << " " << k;
+  });
+}
+
+TEST(FluidGrid, HydrostaticColumnStaysAtRest) {
+  const FluidGridSpec spec = still_water_spec(false);
+  PressureGrid grid(PETSC_COMM_WORLD, spec);
+  grid.set(FluidField::Permeability, [](int, int, int) { return 1.0e-11; });
+  grid.set(FluidField::Storage, [](int, int, int) { return 0.4 * 4.5e-10; });
+  grid.set(FluidField::Source, [](int, int, int) { return 0.0; });
+  grid.set(FluidField::Pressure, [&](int i, int j, int k) { return hydrostatic_at(spec, i, j, k); });
+  for (int n = 0; n < 10; ++n) grid.step(1.0e-3);
+  grid.visit(FluidField::Pressure, [&](int i, int j, int k, double p) {
+    EXPECT_NEAR(p, hydrostatic_at(spec, i, j, k), 1e-9 * spec.hydrostatic.p_ref) << i << " " << j << " " << k;
   });
 }
 

@@ -25,9 +25,22 @@
 namespace kerf {
 
 struct FluidFaceBC {
-  enum class Kind { NoFlow, Pressure, Inflow };
+  /// NoFlow: impermeable. Pressure: p = value on the face. Ambient: the hydrostatic
+  /// pressure of the open water (FluidGridSpec::hydrostatic) on the face. Inflow: a Darcy
+  /// flux `value` into the grid [m/s].
+  enum class Kind { NoFlow, Pressure, Ambient, Inflow };
   Kind kind = Kind::NoFlow;
-  double value = 0.0;  ///< Pressure: p at the face [Pa]; Inflow: Darcy flux into the grid [m/s]
+  double value = 0.0;
+};
+
+/// Pressure of still water: p(x) = p_ref + rho_w g . (x - x_ref), e.g. p_ref =
+/// p_atm + rho_w |g| h_w at the bed surface x_ref under h_w of water.
+struct Hydrostatic {
+  double p_ref = 101325.0;  ///< [Pa absolute]
+  Vec3 x_ref = Vec3::Zero();
+  double pressure_at(const Vec3& x, const Vec3& gravity, double density) const {
+    return p_ref + density * gravity.dot(x - x_ref);
+  }
 };
 
 struct FluidGridSpec {
@@ -35,6 +48,9 @@ struct FluidGridSpec {
   std::array<int, 3> cells{1, 1, 1};   ///< cells per axis
   double cell_size = 1.0;              ///< edge of a cubic cell [m]
   double viscosity = 1.0e-3;           ///< mu [Pa s]
+  double water_density = 1000.0;       ///< rho_w [kg/m^3]
+  Vec3 gravity = Vec3::Zero();         ///< the Darcy flux is -kappa/mu (grad p - rho_w g)
+  Hydrostatic hydrostatic;             ///< pressure of Ambient faces
   std::array<FluidFaceBC, 6> faces{};  ///< x0, x1, y0, y1, z0, z1
 };
 
@@ -66,6 +82,7 @@ class PressureGrid {
  private:
   ::Vec vec(FluidField f) const;
   void assemble(double dt);
+  Vec3 centre(PetscInt i, PetscInt j, PetscInt k) const;
   int solve_bounded();
   static PetscErrorCode residual(SNES snes, ::Vec p, ::Vec r, void* ctx);
   static PetscErrorCode jacobian(SNES snes, ::Vec p, Mat a, Mat pre, void* ctx);
