@@ -221,12 +221,19 @@ PetscErrorCode PressureGrid::jacobian(SNES, ::Vec, Mat, Mat, void*) { return 0; 
 
 int PressureGrid::solve_bounded() {
   // Start from the old pressure projected onto the bound. Converged when the residual
-  // is 1e-12 of the right-hand side: a relative test alone chases rounding once the
-  // first residual is already small.
+  // is 1e-12 of the right-hand side (unless -fluid_snes_atol is given): a relative test
+  // alone chases rounding once the first residual is already small.
   check(VecPointwiseMax(pressure_, pressure_, lower_), "VecPointwiseMax");
-  PetscReal rhs_norm = 0.0;
-  check(VecNorm(rhs_, NORM_2, &rhs_norm), "VecNorm");
-  check(SNESSetTolerances(snes_, 1e-12 * rhs_norm, 1e-12, 1e-14, 50, 1000), "SNESSetTolerances");
+  PetscBool user_atol = PETSC_FALSE;
+  check(PetscOptionsHasName(nullptr, "fluid_", "-snes_atol", &user_atol), "PetscOptionsHasName");
+  if (!user_atol) {
+    PetscReal rhs_norm = 0.0;
+    check(VecNorm(rhs_, NORM_2, &rhs_norm), "VecNorm");
+    PetscReal atol, rtol, stol;
+    PetscInt maxit, maxf;
+    check(SNESGetTolerances(snes_, &atol, &rtol, &stol, &maxit, &maxf), "SNESGetTolerances");
+    check(SNESSetTolerances(snes_, 1e-12 * rhs_norm, rtol, stol, maxit, maxf), "SNESSetTolerances");
+  }
   check(SNESSolve(snes_, nullptr, pressure_), "SNESSolve");
   SNESConvergedReason reason;
   check(SNESGetConvergedReason(snes_, &reason), "SNESGetConvergedReason");
