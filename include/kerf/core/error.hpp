@@ -18,12 +18,17 @@ class Error : public std::runtime_error {
 /// allowed.
 class InputError : public Error {
  public:
-  InputError(std::string key_path, const std::string& message)
-      : Error(key_path.empty() ? message : key_path + ": " + message), key_path_(std::move(key_path)) {}
+  InputError(std::string key_path, std::string message)
+      : Error(key_path.empty() ? message : key_path + ": " + message),
+        key_path_(std::move(key_path)),
+        message_(std::move(message)) {}
   const std::string& key_path() const { return key_path_; }
+  /// What is wrong with the key, without the key path.
+  const std::string& message() const { return message_; }
 
  private:
   std::string key_path_;
+  std::string message_;
 };
 
 /// A run that went unstable or lost particles: names the step, the particle and the

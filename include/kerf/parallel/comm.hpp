@@ -43,23 +43,21 @@ class Comm {
   /// is left waiting in a collective that the root never reaches.
   template <class F>
   void on_root(F&& f) const {
-    std::vector<char> key, message;
+    std::vector<char> failed(1, 0), key, message;
     if (root()) {
       try {
         f();
       } catch (const InputError& e) {
-        const std::string what = e.what();
-        const std::string& path = e.key_path();
-        key.assign(path.begin(), path.end());
-        const std::size_t skip = path.empty() ? 0 : path.size() + 2;  // "key: message"
-        message.assign(what.begin() + static_cast<std::ptrdiff_t>(skip), what.end());
-        if (message.empty()) message.push_back(' ');
+        failed[0] = 1;
+        key.assign(e.key_path().begin(), e.key_path().end());
+        message.assign(e.message().begin(), e.message().end());
       }
     }
+    broadcast(failed);
+    if (failed[0] == 0) return;
     broadcast(key);
     broadcast(message);
-    if (!message.empty())
-      throw InputError(std::string(key.begin(), key.end()), std::string(message.begin(), message.end()));
+    throw InputError(std::string(key.begin(), key.end()), std::string(message.begin(), message.end()));
   }
   /// Every rank sends bytes[r] to rank r; returns what each rank sent to this one.
   std::vector<std::vector<std::byte>> all_to_all(const std::vector<std::vector<std::byte>>& bytes) const;
