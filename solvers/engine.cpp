@@ -347,9 +347,10 @@ std::vector<Vec3> Engine::global_step_forces() const {
   return out;
 }
 
-double Engine::partition_imbalance() const {
-  const auto w = sim_.decomp.block_weights(sim_.particles, 1, {});
-  return sim_.decomp.imbalance(w);
+double Engine::particle_imbalance() const {
+  const auto owned = static_cast<std::int64_t>(sim_.particles.n_owned());
+  const double mean = static_cast<double>(sim_.comm.sum(owned)) / sim_.comm.size();
+  return mean > 0.0 ? static_cast<double>(sim_.comm.max(owned)) / mean : 1.0;
 }
 
 void Engine::collect_history(HistoryRecords& pairs, HistoryRecords& surfaces) const {

@@ -40,8 +40,8 @@ class Engine {
   const SurfaceForceStats& surface_stats() const { return surface_stats_; }
   std::int64_t migrated() const { return migrated_; }
   std::int64_t repartitions() const { return repartitions_; }
-  /// max/mean of the block weights of the current owner map (particle-count based).
-  double partition_imbalance() const;
+  /// max/mean over ranks of the owned particle count (collective).
+  double particle_imbalance() const;
 
   /// Running sums of the surface forces/torques over steps since the last take (this
   /// rank's share), for time-averaged output.

@@ -107,7 +107,7 @@ void initial_particles(const Deck& deck, Simulation& sim, const std::filesystem:
 }
 
 void report_start(const Simulation& sim, Engine& engine, bool resumed) {
-  const double imbalance = engine.partition_imbalance();
+  const double imbalance = engine.particle_imbalance();
   const std::size_t bytes = sim.particles.bytes_allocated() +
                             sim.pair_list.partner.capacity() * sizeof(std::uint32_t) +
                             sim.pair_list.history.capacity() * sizeof(double);
@@ -164,8 +164,7 @@ nlohmann::json run_json(const Deck& deck, const Simulation& sim, const Engine& e
               {"repartitions", engine.repartitions()},
               {"wall_seconds", wall},
               {"timed_seconds", timed},
-              {"particle_steps_per_second", pss},
-              {"peak_rss_bytes_rank0", peak_rss_bytes()}};
+              {"particle_steps_per_second", pss}};
   nlohmann::json phases;
   for (int k = 0; k < static_cast<int>(Phase::Count); ++k)
     phases[std::string(kPhaseNames[static_cast<std::size_t>(k)])] =
@@ -289,9 +288,7 @@ int run_command(const RunOptions& opts) {
       timed > 0.0 ? static_cast<double>(sim.n_global) * static_cast<double>(sim.step - timed_from) / timed
                   : 0.0;
   // Balance and memory over all ranks (collective, so before the root-only part).
-  const auto owned = static_cast<std::int64_t>(sim.particles.n_owned());
-  const double mean_owned = static_cast<double>(comm.sum(owned)) / comm.size();
-  const double count_imbalance = mean_owned > 0.0 ? static_cast<double>(comm.max(owned)) / mean_owned : 1.0;
+  const double count_imbalance = engine.particle_imbalance();
   const auto rss = static_cast<std::int64_t>(peak_rss_bytes());
   const std::int64_t rss_sum = comm.sum(rss), rss_max = comm.max(rss);
   if (comm.root()) {

@@ -74,10 +74,6 @@ void Decomposition::repartition(const std::vector<std::int64_t>& weights) {
   build_bin_targets();
 }
 
-double Decomposition::imbalance(const std::vector<std::int64_t>& weights) const {
-  return partition_imbalance(map_.block_owners(), weights, comm_.size());
-}
-
 void Decomposition::build_bin_targets() {
   const BinGrid& g = grid();
   const auto& dims = g.dims();

@@ -40,7 +40,6 @@ class Decomposition {
   /// New owner map from block weights (METIS on rank 0, broadcast). Call bin_owned() and
   /// migrate() afterwards.
   void repartition(const std::vector<std::int64_t>& weights);
-  double imbalance(const std::vector<std::int64_t>& weights) const;
 
   /// Sends every owned particle whose bin another rank owns to that rank, with the pair
   /// and surface history records that involve it. Leaves owned particles sorted by gid
