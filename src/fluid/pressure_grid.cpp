@@ -19,7 +19,7 @@ double harmonic(double a, double b) { return a > 0.0 && b > 0.0 ? 2.0 * a * b / 
 
 }  // namespace
 
-PressureGrid::PressureGrid(MPI_Comm comm, const FluidGridSpec& spec) : spec_(spec) {
+PressureGrid::PressureGrid(MPI_Comm comm, const FluidGridSpec& spec) : spec_(spec), comm_(comm) {
   const auto& c = spec.cells;
   check(
       DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_STAR, c[0], c[1],
@@ -69,6 +69,7 @@ PressureGrid::~PressureGrid() {
 }
 
 void PressureGrid::set(FluidField field, const std::function<double(int, int, int)>& f) {
+  if (field == FluidField::Permeability || field == FluidField::Storage) matrix_stale_ = true;
   PetscInt x0, y0, z0, nx, ny, nz;
   check(DMDAGetCorners(da_, &x0, &y0, &z0, &nx, &ny, &nz), "DMDAGetCorners");
   PetscScalar*** a = nullptr;
@@ -103,7 +104,9 @@ double PressureGrid::integral(FluidField field) const {
 //   (S V/dt) p_a + sum_b T_ab (p_a - p_b + rho_w g.(x_b - x_a))
 //                + sum_faces T_f (p_a - p_f + rho_w g.(x_f - x_a)) = (S V/dt) p_a^old - q V + inflow,
 // T_ab = h kappa_ab / mu (face area h^2 over distance h), T_f = 2 h kappa_a / mu.
-void PressureGrid::assemble(double dt) {
+bool PressureGrid::assemble(double dt) {
+  // The matrix depends on permeability, storage and dt only: rebuilt when one changed.
+  const bool rebuild = matrix_stale_ || dt != matrix_dt_;
   const double h = spec_.cell_size, volume = h * h * h, mu = spec_.viscosity;
   const double rho_g = spec_.water_density;
   const Vec3& g = spec_.gravity;
@@ -119,7 +122,7 @@ void PressureGrid::assemble(double dt) {
   check(DMDAVecGetArrayRead(da_, source_, &q), "DMDAVecGetArrayRead");
   check(DMDAVecGetArrayRead(da_, pressure_, &p), "DMDAVecGetArrayRead");
   check(DMDAVecGetArray(da_, rhs_, &rhs), "DMDAVecGetArray");
-  check(MatZeroEntries(a_), "MatZeroEntries");
+  if (rebuild) check(MatZeroEntries(a_), "MatZeroEntries");
   PetscInt x0, y0, z0, nx, ny, nz;
   check(DMDAGetCorners(da_, &x0, &y0, &z0, &nx, &ny, &nz), "DMDAGetCorners");
   for (PetscInt k = z0; k < z0 + nz; ++k)
@@ -169,7 +172,8 @@ void PressureGrid::assemble(double dt) {
           }
         col[0] = row;
         val[0] = diag;
-        check(MatSetValuesStencil(a_, 1, &row, n, col, val, INSERT_VALUES), "MatSetValuesStencil");
+        if (rebuild)
+          check(MatSetValuesStencil(a_, 1, &row, n, col, val, INSERT_VALUES), "MatSetValuesStencil");
         rhs[k][j][i] = b;
       }
   check(DMDAVecRestoreArray(da_, rhs_, &rhs), "DMDAVecRestoreArray");
@@ -178,8 +182,12 @@ void PressureGrid::assemble(double dt) {
   check(DMDAVecRestoreArrayRead(da_, storage_, &s), "DMDAVecRestoreArrayRead");
   check(DMDAVecRestoreArrayRead(da_, kappa_local, &kap), "DMDAVecRestoreArrayRead");
   check(DMRestoreLocalVector(da_, &kappa_local), "DMRestoreLocalVector");
+  if (!rebuild) return false;
   check(MatAssemblyBegin(a_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   check(MatAssemblyEnd(a_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  matrix_stale_ = false;
+  matrix_dt_ = dt;
+  return true;
 }
 
 void PressureGrid::set_vapour_pressure(double p_v) {
@@ -189,12 +197,10 @@ void PressureGrid::set_vapour_pressure(double p_v) {
     check(VecSet(lower_, p_v), "VecSet");
     return;
   }
-  MPI_Comm comm = PETSC_COMM_WORLD;
-  check(PetscObjectGetComm(reinterpret_cast<PetscObject>(da_), &comm), "PetscObjectGetComm");
   for (::Vec* v : {&lower_, &upper_, &residual_}) check(DMCreateGlobalVector(da_, v), "DMCreateGlobalVector");
   check(VecSet(lower_, p_v), "VecSet");
   check(VecSet(upper_, PETSC_INFINITY), "VecSet");
-  check(SNESCreate(comm, &snes_), "SNESCreate");
+  check(SNESCreate(comm_, &snes_), "SNESCreate");
   check(SNESSetOptionsPrefix(snes_, "fluid_"), "SNESSetOptionsPrefix");
   check(SNESSetType(snes_, SNESVINEWTONRSLS), "SNESSetType");
   check(SNESSetFunction(snes_, residual_, &PressureGrid::residual, this), "SNESSetFunction");
@@ -260,9 +266,7 @@ double PressureGrid::cavitated_volume() const {
         if (p[k][j][i] <= vapour_pressure_ + tol) count += 1.0;
   check(DMDAVecRestoreArrayRead(da_, pressure_, &p), "DMDAVecRestoreArrayRead");
   double total = 0.0;
-  MPI_Comm comm = PETSC_COMM_WORLD;
-  check(PetscObjectGetComm(reinterpret_cast<PetscObject>(da_), &comm), "PetscObjectGetComm");
-  MPI_Allreduce(&count, &total, 1, MPI_DOUBLE, MPI_SUM, comm);
+  MPI_Allreduce(&count, &total, 1, MPI_DOUBLE, MPI_SUM, comm_);
   const double h = spec_.cell_size;
   return total * h * h * h;
 }
@@ -274,9 +278,9 @@ Vec3 PressureGrid::centre(PetscInt i, PetscInt j, PetscInt k) const {
 }
 
 int PressureGrid::step(double dt) {
-  assemble(dt);
+  const bool new_matrix = assemble(dt);
   if (bounded_) return solve_bounded();
-  check(KSPSetOperators(ksp_, a_, a_), "KSPSetOperators");
+  if (new_matrix) check(KSPSetOperators(ksp_, a_, a_), "KSPSetOperators");
   check(KSPSolve(ksp_, rhs_, pressure_), "KSPSolve");
   KSPConvergedReason reason;
   check(KSPGetConvergedReason(ksp_, &reason), "KSPGetConvergedReason");

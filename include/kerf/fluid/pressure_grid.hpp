@@ -81,13 +81,17 @@ class PressureGrid {
 
  private:
   ::Vec vec(FluidField f) const;
-  void assemble(double dt);
+  /// Right-hand side every step; the matrix only when it changed (returns true then).
+  bool assemble(double dt);
   Vec3 centre(PetscInt i, PetscInt j, PetscInt k) const;
   int solve_bounded();
   static PetscErrorCode residual(SNES snes, ::Vec p, ::Vec r, void* ctx);
   static PetscErrorCode jacobian(SNES snes, ::Vec p, Mat a, Mat pre, void* ctx);
 
   FluidGridSpec spec_;
+  MPI_Comm comm_;
+  bool matrix_stale_ = true;
+  double matrix_dt_ = 0.0;
   DM da_ = nullptr;
   ::Vec kappa_ = nullptr, storage_ = nullptr, source_ = nullptr, pressure_ = nullptr, rhs_ = nullptr;
   Mat a_ = nullptr;
