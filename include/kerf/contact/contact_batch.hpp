@@ -5,6 +5,7 @@
 // batch or the rank it is computed on (IEEE sqrt and division are exact in vector and
 // scalar form; -ffp-contract=off keeps multiply-adds apart).
 #include "kerf/contact/pair_coeffs.hpp"
+#include "kerf/core/vec3.hpp"
 
 namespace kerf {
 
@@ -37,5 +38,26 @@ struct ContactBatch {
     friction[l] = c.friction;
   }
 };
+
+/// A one-lane batch with normal n and tangential history h (3 doubles): the scalar
+/// entry points build on it so they run exactly the lane code.
+inline ContactBatch<1> one_lane(const Vec3& n, const double* h) {
+  ContactBatch<1> b;
+  b.n = 1;
+  b.nx[0] = n.x();
+  b.ny[0] = n.y();
+  b.nz[0] = n.z();
+  b.hx[0] = h[0];
+  b.hy[0] = h[1];
+  b.hz[0] = h[2];
+  return b;
+}
+
+/// Writes lane 0's updated history back to h.
+inline void store_history(const ContactBatch<1>& b, double* h) {
+  h[0] = b.hx[0];
+  h[1] = b.hy[0];
+  h[2] = b.hz[0];
+}
 
 }  // namespace kerf

@@ -10,11 +10,7 @@ namespace kerf {
 template <class Law>
 ContactForce compute_one_contact(const PairCoeffs& c, const ContactKinematics& k, double dt,
                                  double* history) {
-  ContactBatch<1> b;
-  b.n = 1;
-  b.nx[0] = k.n.x();
-  b.ny[0] = k.n.y();
-  b.nz[0] = k.n.z();
+  ContactBatch<1> b = one_lane(k.n, history);
   b.overlap[0] = k.overlap;
   b.r_eff[0] = k.r_eff;
   b.m_eff[0] = k.m_eff;
@@ -22,13 +18,8 @@ ContactForce compute_one_contact(const PairCoeffs& c, const ContactKinematics& k
   b.vy[0] = k.v_rel.y();
   b.vz[0] = k.v_rel.z();
   b.set_coeffs(0, c);
-  b.hx[0] = history[0];
-  b.hy[0] = history[1];
-  b.hz[0] = history[2];
   Law::compute_batch(b, dt);
-  history[0] = b.hx[0];
-  history[1] = b.hy[0];
-  history[2] = b.hz[0];
+  store_history(b, history);
   ContactForce out;
   out.normal = b.fn[0];
   out.tangential = Vec3(b.tx[0], b.ty[0], b.tz[0]);

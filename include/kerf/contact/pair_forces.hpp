@@ -101,9 +101,8 @@ PairForceStats compute_pair_forces(ParticleStore& p, PairList& list, const PairT
   double worst = 0.0;
   std::uint32_t worst_i = 0, worst_j = 0;
 
-  // Images differ only across periodic boundaries; one material needs no lookups.
+  // Images differ only across periodic boundaries: elsewhere they are not even loaded.
   const bool periodic = box.any_periodic();
-  const bool one_material = table.size() == 1;
   ContactBatch<W> b;
   detail::PairLanes<W> q;
   b.n = 0;
@@ -202,7 +201,7 @@ PairForceStats compute_pair_forces(ParticleStore& p, PairList& list, const PairT
       q.i[l] = i;
       q.j[l] = j;
       q.e[l] = e;
-      b.set_coeffs(l, one_material ? table(0, 0) : table(mi_id, mat[j]));
+      b.set_coeffs(l, table(mi_id, mat[j]));
       b.hx[l] = h[0];
       b.hy[l] = h[1];
       b.hz[l] = h[2];

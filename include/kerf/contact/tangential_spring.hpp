@@ -46,18 +46,9 @@ namespace kerf {
 /// The same for one contact: updates xi (3 doubles) and returns the tangential force.
 inline Vec3 tangential_spring(double* xi, const Vec3& n, const Vec3& v_t, double k_t, double gamma_t,
                               double cap, double dt) {
-  ContactBatch<1> b;
-  b.n = 1;
-  b.nx[0] = n.x();
-  b.ny[0] = n.y();
-  b.nz[0] = n.z();
-  b.hx[0] = xi[0];
-  b.hy[0] = xi[1];
-  b.hz[0] = xi[2];
+  ContactBatch<1> b = one_lane(n, xi);
   tangential_spring_lane(b, 0, v_t.x(), v_t.y(), v_t.z(), k_t, gamma_t, cap, dt);
-  xi[0] = b.hx[0];
-  xi[1] = b.hy[0];
-  xi[2] = b.hz[0];
+  store_history(b, xi);
   return Vec3(b.tx[0], b.ty[0], b.tz[0]);
 }
 
