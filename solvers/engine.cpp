@@ -120,6 +120,7 @@ StepFlags Engine::step(bool want_progress) {
     MPI_Allreduce(MPI_IN_PLACE, red, 5, MPI_DOUBLE, MPI_MAX, s.comm.raw());
   }
   flags.progress = red[4] > 0.0;
+  flags.max_speed = std::sqrt(red[1]);
   check_guards(red[1], red[2] > 0.0, red[3]);
 
   const double half_skin = 0.5 * s.skin;

@@ -14,7 +14,8 @@ namespace kerf {
 
 struct StepFlags {
   bool rebuilt = false;
-  bool progress = false;  ///< rank 0 asked for a progress line this step (global)
+  bool progress = false;   ///< rank 0 asked for a progress line this step (global)
+  double max_speed = 0.0;  ///< largest particle speed after the drift, over all ranks [m/s]
 };
 
 class Engine {

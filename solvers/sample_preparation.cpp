@@ -14,6 +14,7 @@
 #include "kerf/core/log.hpp"
 #include "kerf/core/version.hpp"
 #include "kerf/io/checkpoint.hpp"
+#include "kerf/particles/integrator.hpp"
 #include "kerf/setup/build_simulation.hpp"
 #include "kerf/setup/sample_generator.hpp"
 
@@ -62,17 +63,12 @@ void run_steps(Engine& engine, Simulation& sim, std::int64_t n, const char* phas
       want = true;
       last = std::chrono::steady_clock::now();
     }
-    if (!engine.step(want).progress) continue;
-    double ke = 0.0, v2 = 0.0;
-    for (std::size_t i = 0; i < sim.particles.n_owned(); ++i) {
-      ke += 0.5 * sim.particles.mass[i] * sim.particles.v[i].squaredNorm();
-      v2 = std::max(v2, sim.particles.v[i].squaredNorm());
-    }
-    ke = sim.comm.sum(ke);
-    v2 = sim.comm.max(v2);
+    const StepFlags flags = engine.step(want);
+    if (!flags.progress) continue;
+    const double ke = sim.comm.sum(kinetic_energy(sim.particles));
     char line[160];
     std::snprintf(line, sizeof line, "prepare: %s, step %lld, KE %.3e J, top speed %.3g m/s", phase,
-                  static_cast<long long>(sim.step), ke, std::sqrt(v2));
+                  static_cast<long long>(sim.step), ke, flags.max_speed);
     log::info(line);
   }
 }
