@@ -13,6 +13,7 @@ struct RunOptions {
   std::string restart;                 ///< "", "auto" or a checkpoint file
   bool quiet = false;
   std::int64_t warmup = 0;  ///< steps left out of the reported throughput
+  std::string petsc_args;   ///< PETSc options given on the command line (-fluid_...)
 };
 
 struct PrepareOptions {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numbers>
 #include <sstream>
 
 #include "kerf/core/error.hpp"
@@ -10,6 +11,7 @@
 #include "kerf/parallel/partitioner.hpp"
 #include "kerf/particles/integrator.hpp"
 #include "kerf/particles/pack.hpp"
+#include "kerf/setup/fluid_setup.hpp"
 
 namespace kerf {
 
@@ -146,6 +148,7 @@ StepFlags Engine::step(bool want_progress) {
     }
   }
   ++s.step;
+  if (s.fluid.mode == FluidMode::Darcy && s.step % s.fluid.interval == 0) exchange_pore_water();
   accumulate_surface_sums();
   return flags;
 }
@@ -318,6 +321,34 @@ void Engine::compute_forces() {
     });
   }
   last_overlap_ratio_ = std::max(pair_stats_.max_overlap_ratio, surface_stats_.max_overlap_ratio);
+  if (s.fluid.mode == FluidMode::Off) return;
+  ScopedPhase ph(timers_, Phase::Fluid);
+  if (s.fluid.mode == FluidMode::Darcy) {
+    add_held_fluid_forces(p);
+  } else {
+    // Drained: the still water's pressure gradient on each grain is its buoyancy.
+    const Vec3 per_volume = -s.fluid.water_density * s.gravity;
+    for (std::size_t i = 0; i < p.n_owned(); ++i)
+      p.f[i] += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3) * per_volume;
+  }
+}
+
+void Engine::exchange_pore_water() {
+  Simulation& s = sim_;
+  ScopedPhase ph(timers_, Phase::Fluid);
+  const std::vector<ToolShape> tools = tool_shapes(s);
+  try {
+    s.fluid.coupling->exchange(s.particles, tools, static_cast<double>(s.fluid.interval) * s.dt());
+  } catch (const GuardError& e) {
+    std::ostringstream msg;
+    msg.precision(6);
+    msg << "step " << s.step << " (t = " << s.time << " s): " << e.what();
+    throw GuardError(msg.str());
+  }
+  const std::vector<Vec3> water = s.fluid.coupling->tool_forces(tools);
+  std::size_t t = 0;
+  for (std::size_t k = 0; k < s.surfaces.size(); ++k)
+    s.fluid.surface_water_force[k] = s.surfaces[k]->is_tool() ? water[t++] : Vec3::Zero();
 }
 
 void Engine::accumulate_surface_sums() {

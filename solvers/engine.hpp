@@ -60,6 +60,8 @@ class Engine {
  private:
   void rebuild(bool due);
   void compute_forces();
+  /// Every fluid.interval steps in darcy mode: coarse-grain, solve, held forces.
+  void exchange_pore_water();
   void apply_due_maintenance();
   void maybe_rebalance();
   void check_guards(double max_v2, bool nan_found, double overlap_ratio);

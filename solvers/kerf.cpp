@@ -3,6 +3,7 @@
 //   kerf prepare bed.yaml --out bed.h5 [--set key=value ...]
 //   kerf info [--deck-reference]
 #include <mpi.h>
+#include <petscsys.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -27,6 +28,9 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_flag("--quiet,-q", run.quiet, "no progress lines");
   run_cmd->add_option("--warmup", run.warmup, "steps left out of the reported throughput (benchmarks)")
       ->check(CLI::NonNegativeNumber);
+  // PETSc options for the pore-pressure solver (-fluid_ksp_type cg, -fluid_ksp_monitor, ...)
+  // pass through to PETSc's options database.
+  run_cmd->allow_extras();
 
   kerf::PrepareOptions prep;
   auto* prep_cmd = app.add_subcommand("prepare", "generate and settle a bed, save it as HDF5");
@@ -50,6 +54,12 @@ int dispatch(int argc, char** argv) {
     return code == 0 ? 0 : kerf::kExitInput;
   }
   if (*run_cmd) {
+    for (const std::string& extra : run_cmd->remaining()) {
+      if (extra.rfind("-fluid_", 0) != 0 && (run.petsc_args.empty() || extra.rfind('-', 0) == 0))
+        throw kerf::InputError(
+            extra, "unknown argument; PETSc options of the pore-pressure solver start with -fluid_");
+      run.petsc_args += (run.petsc_args.empty() ? "" : " ") + extra;
+    }
     kerf::log::set_quiet(run.quiet);
     return kerf::run_command(run);
   }
@@ -61,6 +71,11 @@ int dispatch(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
+  // PETSc runs on the MPI kerf started; its options come from the deck and the run line.
+  if (PetscInitializeNoArguments() != 0) {
+    std::fprintf(stderr, "kerf: PETSc failed to initialise\n");
+    MPI_Abort(MPI_COMM_WORLD, kerf::kExitInternal);
+  }
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   kerf::log::set_rank(rank);
@@ -77,6 +92,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "kerf: internal error (rank %d): %s\n", rank, e.what());
     MPI_Abort(MPI_COMM_WORLD, kerf::kExitInternal);
   }
+  PetscFinalize();
   MPI_Finalize();
   return code;
 }

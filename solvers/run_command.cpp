@@ -14,6 +14,7 @@
 #include "kerf/io/run_info.hpp"
 #include "kerf/setup/build_simulation.hpp"
 #include "kerf/setup/deck_schema.hpp"
+#include "kerf/setup/fluid_setup.hpp"
 #include "run_output.hpp"
 #include "sample_preparation.hpp"
 
@@ -131,8 +132,28 @@ void report_start(const Simulation& sim, Engine& engine, bool resumed) {
     << "  bins        " << g.dims()[0] << " x " << g.dims()[1] << " x " << g.dims()[2] << " of "
     << g.size().x() << " m, blocks of " << sim.balance.block_bins << "^3, particle imbalance " << imbalance
     << "\n"
-    << "  memory      " << bytes_per << " bytes/particle (particles + lists)\n"
-    << "  pore water  none (DEM only)\n";
+    << "  memory      " << bytes_per << " bytes/particle (particles + lists)\n";
+  const FluidState& fl = sim.fluid;
+  s << "  pore water  " << fl.reason << "\n";
+  if (fl.mode != FluidMode::Off)
+    s << "  regime      pore-Peclet " << fl.peclet << " (" << fl.regime << "; D = " << fl.consolidation
+      << " m^2/s, v = " << fl.speed << " m/s, cut depth " << fl.cut_depth << " m), dilatancy pressure ratio "
+      << fl.dilatancy_ratio << ", bed porosity " << fl.mean_porosity << ", permeability " << fl.permeability
+      << " m^2\n";
+  if (fl.mode == FluidMode::Darcy) {
+    const CouplingSpec& c = fl.coupling->spec();
+    const auto& gs = c.grid;
+    s << "  fluid grid  " << gs.cells[0] << " x " << gs.cells[1] << " x " << gs.cells[2] << " cells of "
+      << gs.spacing[0] << " x " << gs.spacing[1] << " x " << gs.spacing[2] << " m ("
+      << gs.spacing.minCoeff() / fl.mean_diameter << " mean diameters), kernel half-width "
+      << c.kernel_half_width << " m, closure " << closure_name(c.closure) << ", ambient " << fl.ambient_top
+      << " Pa at the top"
+      << (c.cavitation ? ", cavitation at " + std::to_string(c.vapour_pressure) + " Pa" : "") << "\n"
+      << "  coupling    every " << fl.interval << " steps (stability limit " << fl.max_interval
+      << " steps from the densest cell, porosity " << fl.limit_mode.porosity << ", "
+      << (fl.undrained ? "undrained" : "drained") << ")"
+      << (fl.forced_unstable ? "  ** ABOVE THE STABLE LIMIT **" : "") << "\n";
+  }
   for (const auto& surf : sim.surfaces)
     s << "  surface     " << surf->name() << ": " << surf->describe() << "\n";
   std::fputs(s.str().c_str(), stdout);
@@ -152,8 +173,43 @@ nlohmann::json run_json(const Deck& deck, const Simulation& sim, const Engine& e
                 {"dt_reference_time", sim.time_step.reference_time},
                 {"dt_fraction", sim.time_step.fraction},
                 {"dt_forced_unstable", sim.time_step.forced_unstable},
-                {"skin", sim.skin},
-                {"fluid", "off: DEM only"}};
+                {"skin", sim.skin}};
+  const FluidState& fl = sim.fluid;
+  nlohmann::json fluid = {{"requested", fl.requested},
+                          {"mode", fl.mode == FluidMode::Off       ? "off"
+                                   : fl.mode == FluidMode::Drained ? "drained"
+                                                                   : "darcy"},
+                          {"reason", fl.reason}};
+  if (fl.mode != FluidMode::Off) {
+    fluid["peclet"] = fl.peclet;
+    fluid["regime"] = fl.regime;
+    fluid["consolidation_coefficient"] = fl.consolidation;
+    fluid["dilatancy_pressure_ratio"] = fl.dilatancy_ratio;
+    fluid["cut_depth"] = fl.cut_depth;
+    fluid["speed"] = fl.speed;
+    fluid["bed_porosity"] = fl.mean_porosity;
+    fluid["bed_permeability"] = fl.permeability;
+    fluid["ambient_pressure_top"] = fl.ambient_top;
+  }
+  if (fl.mode == FluidMode::Darcy) {
+    const CouplingSpec& c = fl.coupling->spec();
+    const CouplingStats& st = fl.coupling->stats();
+    fluid["cells"] = {c.grid.cells[0], c.grid.cells[1], c.grid.cells[2]};
+    fluid["cell_size"] = {c.grid.spacing[0], c.grid.spacing[1], c.grid.spacing[2]};
+    fluid["cell_over_diameter"] = c.grid.spacing.minCoeff() / fl.mean_diameter;
+    fluid["kernel_half_width"] = c.kernel_half_width;
+    fluid["closure"] = std::string(closure_name(c.closure));
+    fluid["coupling_interval"] = fl.interval;
+    fluid["coupling_interval_limit"] = fl.max_interval;
+    fluid["coupling_limit_porosity"] = fl.limit_mode.porosity;
+    fluid["coupling_limit_kind"] = fl.undrained ? "undrained" : "drained";
+    fluid["coupling_forced_unstable"] = fl.forced_unstable;
+    fluid["exchanges"] = st.exchanges;
+    fluid["seconds_coarse_grain"] = st.seconds_coarse_grain;
+    fluid["seconds_solve"] = st.seconds_solve;
+    fluid["seconds_interpolate"] = st.seconds_interpolate;
+  }
+  j["model"]["fluid"] = fluid;
   j["run"] = {{"resumed", resumed},
               {"restart_from", restart_from.string()},
               {"final_step", sim.step},
@@ -194,6 +250,15 @@ void print_tool_means(const Simulation& sim, const RunOutput& output) {
     std::printf("mean force on %s (steps %lld-%lld): Fx %.5g N, Fy %.5g N, Fz %.5g N\n", surf->name().c_str(),
                 static_cast<long long>(rows[from - 1][0]) + 1, static_cast<long long>(rows.back()[0]),
                 mean[0], mean[1], mean[2]);
+    if (sim.fluid.mode != FluidMode::Darcy) continue;
+    double water[3] = {0, 0, 0};
+    for (int d = 0; d < 3; ++d) {
+      const std::string name = surf->name() + "_water_f" + "xyz"[d];
+      const auto col = static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+      for (std::size_t r = from; r < rows.size(); ++r) water[d] += rows[r][col];
+      water[d] /= static_cast<double>(rows.size() - from);
+    }
+    std::printf("  of which pore water: Fx %.5g N, Fy %.5g N, Fz %.5g N\n", water[0], water[1], water[2]);
   }
 }
 
@@ -238,6 +303,7 @@ int run_command(const RunOptions& opts) {
   sim.steps_to_run = requested_steps(deck, sim.dt());
   if (sim.steps_to_run <= 0)
     throw InputError("time.steps", "nothing to run: set time.steps or time.duration > 0");
+  configure_fluid(deck, sim, opts.petsc_args, restart);
 
   // Everything is checked: only now is the output folder touched.
   if (comm.root()) std::filesystem::create_directories(out);

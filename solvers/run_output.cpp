@@ -40,8 +40,12 @@ std::vector<std::string> RunOutput::series_columns() const {
     if (s->is_tool()) {
       for (const char* a : {"_tx", "_ty", "_tz"}) c.push_back(n + a);
       c.push_back(n + "_power");
+      if (sim_.fluid.mode == FluidMode::Darcy)
+        for (const char* a : {"_water_fx", "_water_fy", "_water_fz"}) c.push_back(n + a);
     }
   }
+  if (sim_.fluid.mode == FluidMode::Darcy)
+    for (const char* a : {"pore_p_min", "pore_p_max", "cavitated_volume", "fluid_iterations"}) c.push_back(a);
   return c;
 }
 
@@ -75,9 +79,13 @@ void RunOutput::write_series_row() {
                              buf[2],
                              overlap,
                              static_cast<double>(sim_.rebuilds)};
+  const bool darcy = sim_.fluid.mode == FluidMode::Darcy;
   for (std::size_t k = 0; k < ns; ++k) {
     const Surface& s = *sim_.surfaces[k];
-    const double* f = &buf[3 + 6 * k];
+    // The tool force includes the pore water's pressure on it (the same value on every rank).
+    const Vec3 water = darcy ? sim_.fluid.surface_water_force[k] : Vec3::Zero();
+    double f[3];
+    for (int d = 0; d < 3; ++d) f[d] = buf[3 + 6 * k + static_cast<std::size_t>(d)] + water[d];
     const double* t = &buf[3 + 6 * k + 3];
     if (s.is_tool())
       for (int d = 0; d < 3; ++d) row.push_back(s.offset()[d]);
@@ -87,11 +95,40 @@ void RunOutput::write_series_row() {
       // Power the tool delivers to the particles: -(force on tool) . velocity.
       row.push_back(-(f[0] * s.kinematics().velocity[0] + f[1] * s.kinematics().velocity[1] +
                       f[2] * s.kinematics().velocity[2]));
+      if (darcy)
+        for (int d = 0; d < 3; ++d) row.push_back(water[d]);
     }
+  }
+  if (darcy) {
+    const CouplingStats& st = sim_.fluid.coupling->stats();
+    const bool solved = st.exchanges > 0;
+    const PressureGrid& grid = sim_.fluid.coupling->grid();
+    // Before the first solve the grid holds the still-water start.
+    row.push_back(solved ? st.p_min : grid.min(FluidField::Pressure));
+    row.push_back(solved ? st.p_max : grid.max(FluidField::Pressure));
+    row.push_back(st.cavitated_volume);
+    row.push_back(static_cast<double>(st.iterations));
   }
   series_.write_row(row);
   if (sim_.comm.root()) rows_.push_back(row);
   last_row_step_ = sim_.step;
+}
+
+GridBlock RunOutput::cell_block(FluidField field, const std::string& name) const {
+  const PressureGrid& grid = sim_.fluid.coupling->grid();
+  const CellWindow own = grid.owned();
+  GridBlock b;
+  b.name = name;
+  for (std::size_t d = 0; d < 3; ++d) {
+    b.dims[d] = grid.spec().cells[d];
+    b.lo[d] = own.lo[d];
+    b.n[d] = own.n[d];
+  }
+  b.values.resize(own.size());
+  grid.visit(field, [&](int i, int j, int k, double v) {
+    b.values[own.index(i - own.lo[0], j - own.lo[1], k - own.lo[2])] = v;
+  });
+  return b;
 }
 
 void RunOutput::write_vtk() {
@@ -123,7 +160,9 @@ void RunOutput::write_checkpoint_now(const std::filesystem::path& file) {
   meta.version = version();
   if (sim_.comm.root()) std::filesystem::create_directories(file.parent_path());
   sim_.comm.barrier();
-  write_checkpoint(sim_.comm, file, meta, sim_.particles, pairs, surfaces);
+  std::vector<GridBlock> grids;
+  if (sim_.fluid.mode == FluidMode::Darcy) grids.push_back(cell_block(FluidField::Pressure, "pressure"));
+  write_checkpoint(sim_.comm, file, meta, sim_.particles, pairs, surfaces, grids);
 }
 
 void RunOutput::after_step(bool progress_due) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine.hpp"
+#include "kerf/io/checkpoint.hpp"
 #include "kerf/io/series_writer.hpp"
 #include "kerf/io/vtk_output.hpp"
 #include "kerf/setup/simulation.hpp"
@@ -37,6 +38,8 @@ class RunOutput {
   void write_series_row();
   void write_vtk();
   std::vector<std::string> series_columns() const;
+  /// This rank's cells of a pore-water field (darcy mode).
+  GridBlock cell_block(FluidField field, const std::string& name) const;
 
   Simulation& sim_;
   Engine& engine_;

@@ -33,11 +33,16 @@ kerf_add_module(io
 
 kerf_add_module(setup
   SOURCES setup/deck_schema.cpp setup/build_simulation.cpp setup/particle_input.cpp
-          setup/sample_generator.cpp
-  DEPENDS kerf_geometry kerf_neighbor kerf_parallel kerf_io)
+          setup/sample_generator.cpp setup/fluid_setup.cpp
+  DEPENDS kerf_geometry kerf_neighbor kerf_parallel kerf_io kerf_coupling)
 vtk_module_autoinit(TARGETS kerf_io MODULES ${VTK_LIBRARIES})
 
 # Pore pressure on a PETSc DMDA grid; knows nothing of particles.
 kerf_add_module(fluid
   SOURCES fluid/pressure_grid.cpp
   DEPENDS kerf_core PkgConfig::PETSC MPI::MPI_CXX)
+
+# Particles <-> pore-pressure grid: coarse-graining, drag closures, held forces.
+kerf_add_module(coupling
+  SOURCES coupling/pore_coupling.cpp
+  DEPENDS kerf_particles kerf_fluid)

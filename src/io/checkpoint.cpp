@@ -439,9 +439,11 @@ void read_particles(const H5File& f, const Comm& comm, ParticleStore& particles)
   particles.set_n_owned(rows.count);
   particles.for_each_field([&](const FieldInfo& info, auto& column) {
     if (!(info.flags & kCheckpoint)) return;
+    const std::string path = "/particles/" + std::string(info.name);
+    // A bed prepared without pore water holds no held fluid forces: they start at zero.
+    if (info.name.starts_with("fluid_") && H5Lexists(f.file.get(), path.c_str(), H5P_DEFAULT) <= 0) return;
     using T = typename std::decay_t<decltype(column)>::value_type;
-    read_table<typename FieldColumns<T>::Scalar>(f, "/particles/" + std::string(info.name), column.data(),
-                                                 rows, field_shape<T>());
+    read_table<typename FieldColumns<T>::Scalar>(f, path, column.data(), rows, field_shape<T>());
   });
 }
 
@@ -547,10 +549,80 @@ void throw_if_failed_on_root(const Comm& comm, const std::error_code& ec, const 
     throw Error(what + (ec ? ": " + ec.message() : std::string(" (failed on rank 0)")));
 }
 
+// --- grid fields -----------------------------------------------------------------------------
+
+/// Selects this rank's block of a dims[2] x dims[1] x dims[0] space (nothing if empty).
+void select_block(const H5File& f, hid_t space, const GridBlock& b) {
+  if (b.n[0] * b.n[1] * b.n[2] == 0) {
+    f.check(H5Sselect_none(space), "select an empty block");
+    return;
+  }
+  const std::array<hsize_t, 3> start{static_cast<hsize_t>(b.lo[2]), static_cast<hsize_t>(b.lo[1]),
+                                     static_cast<hsize_t>(b.lo[0])};
+  const std::array<hsize_t, 3> count{static_cast<hsize_t>(b.n[2]), static_cast<hsize_t>(b.n[1]),
+                                     static_cast<hsize_t>(b.n[0])};
+  f.check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
+          "select a grid block");
+}
+
+H5Id block_memory_space(const H5File& f, const GridBlock& b) {
+  const hsize_t count = static_cast<hsize_t>(b.n[0] * b.n[1] * b.n[2]);
+  const hsize_t dims[1] = {std::max<hsize_t>(count, 1)};
+  H5Id space = f.checked(H5Screate_simple(1, dims, nullptr), H5Sclose, "create a memory space");
+  if (count == 0) f.check(H5Sselect_none(space.get()), "select none");
+  return space;
+}
+
+void write_grid(const H5File& f, std::span<const GridBlock> grids) {
+  if (grids.empty()) return;
+  create_group(f, "/grid");
+  for (const GridBlock& b : grids) {
+    const std::string path = "/grid/" + b.name;
+    const std::array<hsize_t, 3> dims{static_cast<hsize_t>(b.dims[2]), static_cast<hsize_t>(b.dims[1]),
+                                      static_cast<hsize_t>(b.dims[0])};
+    H5Id file_space =
+        f.checked(H5Screate_simple(3, dims.data(), nullptr), H5Sclose, "create the space of " + path);
+    H5Id dset = f.checked(H5Dcreate2(f.file.get(), path.c_str(), H5Scalar<double>::file(), file_space.get(),
+                                     H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                          H5Dclose, "create dataset " + path);
+    select_block(f, file_space.get(), b);
+    H5Id mem = block_memory_space(f, b);
+    const double dummy = 0.0;
+    f.check(H5Dwrite(dset.get(), H5Scalar<double>::mem(), mem.get(), file_space.get(), f.dxpl.get(),
+                     b.values.empty() ? &dummy : b.values.data()),
+            "write dataset " + path);
+  }
+}
+
 }  // namespace
 
+bool read_grid_block(const Comm& comm, const fs::path& file, GridBlock& b) {
+  const H5File f = open_file(comm, file);
+  const std::string path = "/grid/" + b.name;
+  if (H5Lexists(f.file.get(), "/grid", H5P_DEFAULT) <= 0 ||
+      H5Lexists(f.file.get(), path.c_str(), H5P_DEFAULT) <= 0)
+    return false;
+  H5Id dset = f.checked(H5Dopen2(f.file.get(), path.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + path);
+  H5Id space = f.checked(H5Dget_space(dset.get()), H5Sclose, "get the space of " + path);
+  hsize_t dims[3] = {0, 0, 0};
+  if (H5Sget_simple_extent_ndims(space.get()) != 3 ||
+      H5Sget_simple_extent_dims(space.get(), dims, nullptr) != 3 ||
+      dims[0] != static_cast<hsize_t>(b.dims[2]) || dims[1] != static_cast<hsize_t>(b.dims[1]) ||
+      dims[2] != static_cast<hsize_t>(b.dims[0]))
+    f.fail(path + " has other dimensions than this run's grid");
+  b.values.assign(static_cast<std::size_t>(b.n[0] * b.n[1] * b.n[2]), 0.0);
+  select_block(f, space.get(), b);
+  H5Id mem = block_memory_space(f, b);
+  double dummy = 0.0;
+  f.check(H5Dread(dset.get(), H5Scalar<double>::mem(), mem.get(), space.get(), f.dxpl.get(),
+                  b.values.empty() ? &dummy : b.values.data()),
+          "read dataset " + path);
+  return true;
+}
+
 void write_checkpoint(const Comm& comm, const fs::path& file, CheckpointMeta meta, ParticleStore& particles,
-                      const HistoryRecords& pair_history, const HistoryRecords& surface_history) {
+                      const HistoryRecords& pair_history, const HistoryRecords& surface_history,
+                      std::span<const GridBlock> grids) {
   fs::path tmp = file;
   tmp += ".tmp";
   std::error_code ec;
@@ -568,6 +640,7 @@ void write_checkpoint(const Comm& comm, const fs::path& file, CheckpointMeta met
     create_group(f, "/history");
     write_history(f, comm, kPairGroup, pairs);
     write_history(f, comm, kSurfaceGroup, surface_history);
+    write_grid(f, grids);
   }  // H5Fclose on every rank before the rename
   comm.barrier();
   if (comm.root()) fs::rename(tmp, file, ec);

@@ -5,6 +5,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -14,6 +15,7 @@
 #include <vtkTypeInt32Array.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkTypeUInt8Array.h>
+#include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <bit>
@@ -22,6 +24,7 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <system_error>
 
@@ -34,6 +37,7 @@ namespace fs = std::filesystem;
 
 constexpr const char* kParticleStream = "particles";
 constexpr const char* kSurfaceStream = "surfaces";
+constexpr const char* kFluidStream = "fluid";
 
 /// Zero-padded like the checkpoint names, so that a directory listing sorts by step.
 std::string step_tag(std::int64_t step) {
@@ -44,8 +48,8 @@ std::string step_tag(std::int64_t step) {
 
 std::string stem(const char* stream, std::int64_t step) { return std::string(stream) + "_" + step_tag(step); }
 
-std::string piece_name(const std::string& stem_name, int rank) {
-  return stem_name + "_" + std::to_string(rank) + ".vtp";
+std::string piece_name(const std::string& stem_name, int rank, const char* extension = ".vtp") {
+  return stem_name + "_" + std::to_string(rank) + extension;
 }
 
 /// Runs `f` and returns the message of what it threw, or "" if nothing.
@@ -165,8 +169,9 @@ vtkSmartPointer<vtkPolyData> particle_cloud(ParticleStore& particles, int rank) 
   return cloud;
 }
 
-void write_polydata(vtkPolyData* data, const fs::path& file) {
-  vtkNew<vtkXMLPolyDataWriter> writer;
+template <class Writer>
+void write_xml(vtkDataObject* data, const fs::path& file) {
+  vtkNew<Writer> writer;
   writer->SetFileName(file.string().c_str());
   writer->SetInputData(data);
   writer->SetHeaderTypeToUInt64();  // 32-bit block headers cap a piece at 4 GiB
@@ -208,6 +213,103 @@ std::string pvtp_summary(vtkPolyData* piece, const std::string& stem_name, int n
       << pdata_array(piece->GetPoints()->GetData()) << "    </PPoints>\n";
   for (int r = 0; r < n_pieces; ++r) xml << "    <Piece Source=\"" << piece_name(stem_name, r) << "\"/>\n";
   xml << "  </PPolyData>\n</VTKFile>\n";
+  return xml.str();
+}
+
+// --- cell grid -------------------------------------------------------------------------------
+
+using Extent = std::array<std::int32_t, 6>;  ///< point extent, VTK order: i0 i1 j0 j1 k0 k1
+
+bool has_cells(const CellGridPiece& piece) { return piece.n[0] > 0 && piece.n[1] > 0 && piece.n[2] > 0; }
+
+void check_piece(const CellGridPiece& piece) {
+  std::size_t cells = 1;
+  for (int a = 0; a < 3; ++a) {
+    const std::string axis = "cell grid axis " + std::to_string(a) + ": ";
+    if (piece.dims[a] < 1) throw Error(axis + std::to_string(piece.dims[a]) + " cells");
+    if (!(piece.spacing[a] > 0.0)) throw Error(axis + "spacing must be > 0");
+    if (piece.n[a] < 0) throw Error(axis + "block of " + std::to_string(piece.n[a]) + " cells");
+    if (has_cells(piece) && (piece.lo[a] < 0 || piece.lo[a] + piece.n[a] > piece.dims[a]))
+      throw Error(axis + "block " + std::to_string(piece.lo[a]) + "+" + std::to_string(piece.n[a]) +
+                  " outside the grid of " + std::to_string(piece.dims[a]) + " cells");
+    cells *= static_cast<std::size_t>(piece.n[a]);
+  }
+  for (const auto& [name, values] : piece.fields) {
+    // The name goes unescaped into the summary file.
+    if (name.empty() || name.find_first_of("<>&\"'") != std::string::npos)
+      throw Error("cell field name \"" + name + "\" is empty or has a character that XML must escape");
+    if (values.size() != cells)
+      throw Error("cell field " + name + ": " + std::to_string(values.size()) + " values for " +
+                  std::to_string(cells) + " cells");
+  }
+}
+
+Extent point_extent(const CellGridPiece& piece) {
+  if (!has_cells(piece)) return {0, -1, 0, -1, 0, -1};  // VTK's empty extent
+  return {piece.lo[0], piece.lo[0] + piece.n[0], piece.lo[1], piece.lo[1] + piece.n[1],
+          piece.lo[2], piece.lo[2] + piece.n[2]};
+}
+
+/// The block as image data; without cells it is empty but still carries the (empty) arrays,
+/// whose layout the summary lists.
+vtkSmartPointer<vtkImageData> cell_image(const CellGridPiece& piece) {
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetOrigin(piece.origin.data());
+  image->SetSpacing(piece.spacing.data());
+  Extent extent = point_extent(piece);
+  image->SetExtent(extent.data());
+  for (const auto& [name, values] : piece.fields)
+    image->GetCellData()->AddArray(make_array(name, values.data(), values.size()));
+  return image;
+}
+
+/// Every rank's point extent, in rank order (collective).
+std::vector<Extent> gather_extents(const Comm& comm, const Extent& mine) {
+  std::vector<std::byte> bytes(sizeof(Extent));
+  std::memcpy(bytes.data(), mine.data(), sizeof(Extent));
+  const std::vector<std::byte> all = comm.all_gather(bytes);
+  std::vector<Extent> extents(all.size() / sizeof(Extent));
+  if (!all.empty()) std::memcpy(extents.data(), all.data(), all.size());
+  return extents;
+}
+
+std::string extent_text(const Extent& e) {
+  std::string text = std::to_string(e[0]);
+  for (std::size_t a = 1; a < e.size(); ++a) {
+    text += ' ';
+    text += std::to_string(e[a]);
+  }
+  return text;
+}
+
+/// The summary of a parallel cell-grid file, written the same way as the .pvtp summary
+/// (see pvtp_summary): vtkXMLPImageDataWriter needs a vtkMultiProcessController to learn
+/// the extents of the other ranks' pieces, so rank 0 writes it from the gathered extents
+/// and the array layout of its own piece. Ranks without cells wrote no piece and are left out.
+std::string pvti_summary(vtkImageData* layout, const CellGridPiece& piece, const std::string& stem_name,
+                         const std::vector<Extent>& extents) {
+  std::ostringstream xml;
+  xml << std::setprecision(17);  // round-trips a double
+  const Extent whole{0, piece.dims[0], 0, piece.dims[1], 0, piece.dims[2]};
+  xml << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"PImageData\" version=\"0.1\" byte_order=\""
+      << (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian")
+      << "\" header_type=\"UInt64\">\n"
+      << "  <PImageData WholeExtent=\"" << extent_text(whole) << "\" GhostLevel=\"0\" Origin=\""
+      << piece.origin[0] << " " << piece.origin[1] << " " << piece.origin[2] << "\" Spacing=\""
+      << piece.spacing[0] << " " << piece.spacing[1] << " " << piece.spacing[2]
+      << "\" Direction=\"1 0 0 0 1 0 0 0 1\">\n"
+      << "    <PCellData>\n";
+  vtkCellData* data = layout->GetCellData();
+  for (int k = 0; k < data->GetNumberOfArrays(); ++k) xml << pdata_array(data->GetArray(k));
+  xml << "    </PCellData>\n";
+  for (std::size_t r = 0; r < extents.size(); ++r) {
+    const Extent& e = extents[r];
+    if (e[0] >= e[1] || e[2] >= e[3] || e[4] >= e[5]) continue;
+    xml << "    <Piece Extent=\"" << extent_text(e) << "\" Source=\""
+        << piece_name(stem_name, static_cast<int>(r), ".vti") << "\"/>\n";
+  }
+  xml << "  </PImageData>\n</VTKFile>\n";
   return xml.str();
 }
 
@@ -331,6 +433,7 @@ VtkOutput::VtkOutput(const Comm& comm, const fs::path& dir, std::int64_t resume_
       fs::create_directories(dir_);
       restart_collection(dir_, kParticleStream, resume_after_step);
       restart_collection(dir_, kSurfaceStream, resume_after_step);
+      restart_collection(dir_, kFluidStream, resume_after_step);
     });
   // Also the barrier that keeps the other ranks from writing before the folder exists.
   throw_if_any(comm_, failure, "cannot prepare VTK output in " + dir_.string() + " (rank 0)");
@@ -340,7 +443,7 @@ void VtkOutput::write_particles(std::int64_t step, double time, ParticleStore& p
   const std::string stem_name = stem(kParticleStream, step);
   const auto cloud = particle_cloud(particles, comm_.rank());
   std::string failure =
-      failure_of([&] { write_polydata(cloud, dir_ / piece_name(stem_name, comm_.rank())); });
+      failure_of([&] { write_xml<vtkXMLPolyDataWriter>(cloud, dir_ / piece_name(stem_name, comm_.rank())); });
   throw_if_any(comm_, failure, "another rank could not write its piece of " + stem_name);
   if (comm_.root())
     failure = failure_of([&] {
@@ -354,8 +457,28 @@ void VtkOutput::write_particles(std::int64_t step, double time, ParticleStore& p
 void VtkOutput::write_surfaces(std::int64_t step, double time, const std::vector<SurfaceMesh>& surfaces) {
   if (!comm_.root()) return;
   const std::string file = stem(kSurfaceStream, step) + ".vtp";
-  write_polydata(surface_polydata(surfaces), dir_ / file);
+  write_xml<vtkXMLPolyDataWriter>(surface_polydata(surfaces), dir_ / file);
   add_to_collection(dir_, kSurfaceStream, time, file);
+}
+
+void VtkOutput::write_cells(std::int64_t step, double time, const CellGridPiece& piece) {
+  const std::string stem_name = stem(kFluidStream, step);
+  vtkSmartPointer<vtkImageData> image;
+  std::string failure = failure_of([&] {
+    check_piece(piece);
+    image = cell_image(piece);
+    if (has_cells(piece))
+      write_xml<vtkXMLImageDataWriter>(image, dir_ / piece_name(stem_name, comm_.rank(), ".vti"));
+  });
+  throw_if_any(comm_, failure, "another rank could not write its piece of " + stem_name);
+  const std::vector<Extent> extents = gather_extents(comm_, point_extent(piece));
+  if (comm_.root())
+    failure = failure_of([&] {
+      const std::string summary = stem_name + ".pvti";
+      write_text_atomically(dir_ / summary, pvti_summary(image, piece, stem_name, extents));
+      add_to_collection(dir_, kFluidStream, time, summary);
+    });
+  throw_if_any(comm_, failure, "rank 0 could not write the summary of " + stem_name);
 }
 
 }  // namespace kerf

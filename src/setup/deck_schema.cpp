@@ -276,6 +276,127 @@ void declare_parallel(Section& root) {
       .doc_("steps between load-balance checks");
 }
 
+void declare_fluid(Section& root) {
+  Section& f = root.record("fluid",
+                           "Pore water: a finite-volume Darcy/porosity pressure grid coupled to the "
+                           "particles (doc/physics.md \"Pore water\").");
+  f.param("mode", Type::Choice)
+      .choices_({"off", "drained", "darcy", "auto"})
+      .default_("off")
+      .doc_(
+          "off: dry; drained: submerged, buoyancy only; darcy: pore pressure solved; auto: darcy "
+          "unless the pore-Peclet number and the dilatancy pressure ratio both say drained");
+  f.param("water_depth", Type::Real)
+      .unit_("m")
+      .default_("0")
+      .non_negative()
+      .doc_("depth of the top of the domain (along -gravity) below the water surface");
+  f.param("atmospheric_pressure", Type::Real)
+      .unit_("Pa")
+      .default_("101325")
+      .positive()
+      .doc_("absolute pressure at the water surface");
+  f.param("density", Type::Real).unit_("kg/m^3").default_("1000").positive().doc_("water density");
+  f.param("viscosity", Type::Real).unit_("Pa s").default_("1.0e-3").positive().doc_("dynamic viscosity");
+  f.param("compressibility", Type::Real)
+      .unit_("1/Pa")
+      .default_("4.5e-10")
+      .positive()
+      .doc_("water compressibility beta_f (storage n beta_f)");
+  f.param("skeleton_compressibility", Type::Real)
+      .unit_("1/Pa")
+      .default_("0")
+      .non_negative()
+      .doc_("added to the storage term");
+  f.param("cell_size", Type::Real)
+      .unit_("m")
+      .default_("0")
+      .non_negative()
+      .doc_(
+          "target edge of the pressure cells (each axis is split evenly); 0 = 3 mean particle "
+          "diameters; at least 2 mean diameters");
+  f.param("kernel_width", Type::Real)
+      .unit_("m")
+      .default_("0")
+      .non_negative()
+      .doc_("half-width of the coarse-graining kernel; 0 = 2 mean particle diameters");
+  f.param("coupling_interval", Type::Int)
+      .unit_("steps")
+      .default_("10")
+      .min_(1)
+      .doc_("DEM steps between pressure solves; checked against the coupling stability limit");
+  f.param("allow_unstable_coupling", Type::Bool)
+      .default_("false")
+      .doc_("run even if coupling_interval exceeds the stability limit (a warning is printed)");
+  f.param("closure", Type::Choice)
+      .choices_({"darcy", "ergun", "di_felice"})
+      .default_("darcy")
+      .doc_("drag closure (darcy is consistent with the Kozeny-Carman permeability)");
+  f.param("permeability", Type::Real)
+      .unit_("m^2")
+      .default_("0")
+      .non_negative()
+      .doc_("fixed permeability of packed cells; 0 = Kozeny-Carman from the cell porosity");
+  f.param("permeability_diameter", Type::Real)
+      .unit_("m")
+      .default_("0")
+      .non_negative()
+      .doc_(
+          "grain diameter in Kozeny-Carman (the real soil's, when the particles are scaled); "
+          "0 = the mean particle diameter");
+  f.param("sphericity", Type::Real)
+      .unit_("-")
+      .default_("1")
+      .positive()
+      .max_(1.0)
+      .doc_("grain sphericity in Kozeny-Carman");
+  f.param("permeability_max", Type::Real)
+      .unit_("m^2")
+      .default_("1.0e-6")
+      .positive()
+      .doc_("cap on the permeability of open water");
+  f.param("porosity_min", Type::Real)
+      .unit_("-")
+      .default_("0.2")
+      .positive()
+      .max_(1.0, true)
+      .doc_("porosity is clamped to [porosity_min, 1]");
+  f.param("skeleton_fraction", Type::Real)
+      .unit_("-")
+      .default_("0.1")
+      .positive()
+      .max_(1.0, true)
+      .doc_("solid fraction above which the skeleton velocity is the cell's solid velocity");
+  f.param("cavitation", Type::Bool).default_("true").doc_("bound the pressure below by the vapour pressure");
+  f.param("vapour_pressure", Type::Real)
+      .unit_("Pa")
+      .default_("2340")
+      .positive()
+      .doc_("absolute vapour pressure of the pore water");
+  f.param("cut_depth", Type::Real)
+      .unit_("m")
+      .default_("0")
+      .non_negative()
+      .doc_("cut depth for the Peclet number; 0 = bed top minus the lowest tool point");
+  f.param("dilatancy", Type::Real)
+      .unit_("-")
+      .default_("0.1")
+      .non_negative()
+      .doc_("volumetric strain of the sheared layer assumed by fluid.mode auto");
+  f.param("inflow_flux", Type::Real)
+      .unit_("m/s")
+      .default_("0")
+      .doc_("Darcy flux into the grid through every face of type inflow");
+  f.param("petsc_options", Type::String)
+      .doc_("PETSc options for the pressure solver, prefix fluid_ (e.g. \"-fluid_pc_type hypre\")");
+  Section& b = f.record("boundary", "Pore-water condition of each non-periodic face of the domain.");
+  for (const char* face : {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"})
+    b.param(face, Type::Choice)
+        .choices_({"no_flow", "ambient", "inflow"})
+        .default_(std::string(face) == "z_hi" ? "ambient" : "no_flow")
+        .doc_("no_flow, ambient (open water at the hydrostatic pressure) or inflow (fluid.inflow_flux)");
+}
+
 Section build() {
   Section root;
   root.doc = "A kerf run deck (YAML, SI units).";
@@ -288,6 +409,7 @@ Section build() {
   declare_particles(root);
   declare_walls(root);
   declare_tools(root);
+  declare_fluid(root);
   declare_output(root);
   declare_guards(root);
   declare_parallel(root);

@@ -72,6 +72,8 @@ void set_particle(ParticleStore& p, std::size_t k, std::int64_t gid) {
   p.f[k] = vec_of(gid, 0.4);
   p.torque[k] = vec_of(gid, 0.5);
   p.x_list_ref[k] = vec_of(gid, 0.6);
+  p.fluid_force[k] = vec_of(gid, 0.7);
+  p.fluid_drag[k] = 0.8 * static_cast<double>(gid);
 }
 
 bool particle_matches(ParticleStore& p, std::size_t k) {

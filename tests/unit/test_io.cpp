@@ -7,9 +7,11 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkXMLPImageDataReader.h>
 #include <vtkXMLPPolyDataReader.h>
 #include <vtkXMLPolyDataReader.h>
 
@@ -158,6 +160,8 @@ ParticleStore make_particles(std::size_t n_owned, std::size_t n_ghost) {
     p.torque[k] = vec();
     p.x_list_ref[k] = vec();
     p.image[k] = Int3{1, -1, 0};
+    p.fluid_force[k] = vec();
+    p.fluid_drag[k] = 1.0 + u(rng);
   }
   p.resize(n_owned + n_ghost);
   for (std::size_t k = n_owned; k < p.size(); ++k) {
@@ -243,7 +247,7 @@ TEST_F(IoTest, CheckpointRoundTripIsBitIdentical) {
   ASSERT_EQ(read.n_owned(), 25u);
   EXPECT_EQ(read.size(), 25u);
   const auto expected_fields = checkpoint_bytes(written);
-  EXPECT_EQ(expected_fields.size(), 10u);
+  EXPECT_EQ(expected_fields.size(), 12u);
   EXPECT_EQ(checkpoint_bytes(read), expected_fields);
   for (std::size_t i = 0; i < read.size(); ++i) {  // left for the caller to derive
     EXPECT_EQ(read.mass[i], 0.0);
@@ -504,6 +508,47 @@ TEST_F(IoTest, VtkSurfacesCarryIdAndForce) {
 
   SurfaceMesh broken{"broken", {Vec3(0, 0, 0)}, {{0, 1, 2}}, Vec3::Zero()};
   EXPECT_THROW(out.write_surfaces(8, 0.6, {broken}), Error);
+}
+
+TEST_F(IoTest, VtkCellGridPieceSummaryAndCollection) {
+  const Comm comm(MPI_COMM_WORLD);
+  const fs::path vtk = dir_ / "vtk";
+  CellGridPiece grid{Vec3(1, 2, 3), Vec3(0.5, 0.25, 0.125), {4, 3, 2}, {0, 0, 0}, {4, 3, 2}, {}};
+  std::vector<double> pressure;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 4; ++i) pressure.push_back(i + 10 * j + 100 * k);
+  grid.fields.emplace_back("pressure", pressure);
+  VtkOutput out(comm, vtk, -1);
+  out.write_cells(5, 0.25, grid);
+
+  EXPECT_TRUE(fs::exists(vtk / "fluid_000000000005_0.vti"));
+  EXPECT_EQ(collection_files(vtk / "fluid.pvd"), (std::vector<std::string>{"fluid_000000000005.pvti"}));
+  EXPECT_NE(read_text(vtk / "fluid.pvd").find("timestep=\"0.25\""), std::string::npos);
+
+  vtkNew<vtkXMLPImageDataReader> reader;  // checks the hand-written .pvti
+  reader->SetFileName((vtk / "fluid_000000000005.pvti").c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);  // points per axis
+  EXPECT_EQ(dims[0], 5);
+  EXPECT_EQ(dims[1], 4);
+  EXPECT_EQ(dims[2], 3);
+  ASSERT_EQ(image->GetNumberOfCells(), 24);
+  EXPECT_EQ(image->GetOrigin()[1], 2.0);
+  EXPECT_EQ(image->GetSpacing()[2], 0.125);
+  vtkDataArray* values = image->GetCellData()->GetArray("pressure");
+  ASSERT_NE(values, nullptr);
+  ASSERT_EQ(values->GetNumberOfTuples(), 24);
+  for (const auto& [i, j, k] : {std::array<int, 3>{0, 0, 0}, {3, 0, 0}, {1, 2, 0}, {2, 1, 1}, {3, 2, 1}}) {
+    int ijk[3] = {i, j, k};
+    EXPECT_EQ(values->GetTuple1(image->ComputeCellId(ijk)), i + 10 * j + 100 * k)
+        << i << " " << j << " " << k;
+  }
+
+  grid.fields[0].second.pop_back();  // one value short
+  EXPECT_THROW(out.write_cells(6, 0.3, grid), Error);
 }
 
 }  // namespace

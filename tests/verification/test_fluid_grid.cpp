@@ -37,7 +37,7 @@ TEST(Terzaghi, DegreeOfConsolidationMatchesSeries) {
   const double c_v = kKappa / (kMu * kStorage);
   FluidGridSpec spec;
   spec.cells = {1, 1, kCells};
-  spec.cell_size = kHeight / kCells;
+  spec.spacing = Vec3::Constant(kHeight / kCells);
   spec.viscosity = kMu;
   spec.faces[5] = {FluidFaceBC::Kind::Pressure, 0.0};  // drained top (excess pressure 0)
   PressureGrid grid(PETSC_COMM_WORLD, spec);
@@ -46,7 +46,7 @@ TEST(Terzaghi, DegreeOfConsolidationMatchesSeries) {
   grid.set(FluidField::Source, [](int, int, int) { return 0.0; });
   constexpr double kP0 = 1.0e5;
   grid.set(FluidField::Pressure, [&](int, int, int) { return kP0; });
-  const double volume = kHeight * spec.cell_size * spec.cell_size;
+  const double volume = kHeight * spec.spacing[0] * spec.spacing[0];
 
   const double dt = 1.0e-4 * kHeight * kHeight / c_v;
   double t = 0.0;
@@ -68,7 +68,7 @@ TEST(FluidGrid, UndrainedCompressionRaisesPressureByStrainOverStorage) {
   constexpr double kPorosity = 0.4, kBetaWater = 4.5e-10, kRate = -1.0e-3;  // compression, 1/s
   FluidGridSpec spec;
   spec.cells = {6, 5, 4};
-  spec.cell_size = 0.01;
+  spec.spacing = Vec3::Constant(0.01);
   PressureGrid grid(PETSC_COMM_WORLD, spec);  // all faces no-flow
   grid.set(FluidField::Permeability, [](int, int, int) { return 1.0e-11; });
   grid.set(FluidField::Storage, [&](int, int, int) { return kPorosity * kBetaWater; });
@@ -89,7 +89,7 @@ TEST(FluidGrid, SteadyFlowThroughLayersWithContrast1e8) {
   constexpr double kLength = 0.4, kMu = 1.0e-3, kOpen = 1.0e-10, kTight = 1.0e-18, kPin = 3.0e5;
   FluidGridSpec spec;
   spec.cells = {2, 2, kCells};
-  spec.cell_size = kLength / kCells;
+  spec.spacing = Vec3::Constant(kLength / kCells);
   spec.viscosity = kMu;
   spec.faces[4] = {FluidFaceBC::Kind::Pressure, kPin};
   spec.faces[5] = {FluidFaceBC::Kind::Pressure, 0.0};
@@ -104,7 +104,7 @@ TEST(FluidGrid, SteadyFlowThroughLayersWithContrast1e8) {
   const double half = 0.5 * kLength;
   const double flux = kPin / (kMu * (half / kOpen + half / kTight));
   grid.visit(FluidField::Pressure, [&](int, int, int k, double p) {
-    const double z = (k + 0.5) * spec.cell_size;
+    const double z = (k + 0.5) * spec.spacing[0];
     const double exact = z < half ? kPin - flux * kMu * z / kOpen : flux * kMu * (kLength - z) / kTight;
     EXPECT_NEAR(p, exact, 1e-6 * kPin) << "cell " << k;
   });
@@ -113,7 +113,7 @@ TEST(FluidGrid, SteadyFlowThroughLayersWithContrast1e8) {
 FluidGridSpec still_water_spec(bool all_faces_open) {
   FluidGridSpec spec;
   spec.cells = {3, 3, 10};
-  spec.cell_size = 0.01;
+  spec.spacing = Vec3::Constant(0.01);
   spec.gravity = Vec3(0.0, 0.0, -9.81);
   // 30 m of water above the top of the grid (z = 0.1 m).
   spec.hydrostatic.x_ref = Vec3(0.0, 0.0, 0.1);
@@ -124,7 +124,7 @@ FluidGridSpec still_water_spec(bool all_faces_open) {
 }
 
 double hydrostatic_at(const FluidGridSpec& spec, int i, int j, int k) {
-  const Vec3 x = spec.lo + spec.cell_size * Vec3(i + 0.5, j + 0.5, k + 0.5);
+  const Vec3 x = spec.lo + spec.spacing[0] * Vec3(i + 0.5, j + 0.5, k + 0.5);
   return spec.hydrostatic.pressure_at(x, spec.gravity, spec.water_density);
 }
 
@@ -167,7 +167,7 @@ DilationResult dilate(double p0, bool drained_top) {
   constexpr double kVapour = 2300.0, kStorage = 0.4 * 4.5e-10, kRate = 1.0e-2;
   FluidGridSpec spec;
   spec.cells = {4, 4, 8};
-  spec.cell_size = 0.005;
+  spec.spacing = Vec3::Constant(0.005);
   if (drained_top) spec.faces[5] = {FluidFaceBC::Kind::Pressure, p0};
   PressureGrid grid(PETSC_COMM_WORLD, spec);
   grid.set_vapour_pressure(kVapour);
@@ -177,7 +177,7 @@ DilationResult dilate(double p0, bool drained_top) {
   grid.set(FluidField::Pressure, [&](int, int, int) { return p0; });
   for (int n = 0; n < 100; ++n) grid.step(1.0e-3);
   DilationResult r;
-  r.volume = 4 * 4 * 8 * std::pow(spec.cell_size, 3);
+  r.volume = 4 * 4 * 8 * std::pow(spec.spacing[0], 3);
   r.deficit = p0 * r.volume - grid.integral(FluidField::Pressure);
   r.cavitated = grid.cavitated_volume();
   grid.visit(FluidField::Pressure, [&](int, int, int, double p) {

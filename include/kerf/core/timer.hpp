@@ -6,9 +6,9 @@
 
 namespace kerf {
 
-enum class Phase : int { Integrate, Neighbor, Comm, Force, Walls, Output, Other, Count };
+enum class Phase : int { Integrate, Neighbor, Comm, Force, Walls, Fluid, Output, Other, Count };
 constexpr std::array<std::string_view, static_cast<int>(Phase::Count)> kPhaseNames = {
-    "integrate", "neighbor", "comm", "force", "walls", "output", "other"};
+    "integrate", "neighbor", "comm", "force", "walls", "fluid", "output", "other"};
 
 class PhaseTimers {
  public:

@@ -13,8 +13,10 @@ struct KozenyCarman {
   double diameter = 2.0e-3;   ///< grain diameter d [m]
   double sphericity = 1.0;    ///< psi, 1 for spheres
   double kappa_max = 1.0e-6;  ///< open-water cap [m^2]
+  double fixed = 0.0;         ///< > 0: this permeability in every cell instead (tests, measured soils)
 
   double operator()(double porosity) const {
+    if (fixed > 0.0) return fixed;
     const double n = std::clamp(porosity, 0.0, 1.0);
     if (n >= 1.0) return kappa_max;
     const double pd = sphericity * diameter;

@@ -4,8 +4,10 @@
 // and surface contact history, step, time and list-build time. Readable on any rank
 // count and by h5py (layout in doc/output.md). Written to "<file>.tmp" and renamed when
 // complete, so a run killed mid-write never corrupts the last good checkpoint.
+#include <array>
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -29,11 +31,23 @@ struct CheckpointMeta {
   std::string version;
 };
 
+/// This rank's block of a field on a structured grid of dims cells: cells lo .. lo + n - 1
+/// per axis, values i fastest (stored as /grid/<name>, shape dims[2] x dims[1] x dims[0]).
+struct GridBlock {
+  std::string name;
+  std::array<std::int64_t, 3> dims{0, 0, 0}, lo{0, 0, 0}, n{0, 0, 0};
+  std::vector<double> values;
+};
+
 /// Collective. Writes the owned particles of every rank, `pair_history` records whose
 /// first gid this rank owns (so each pair is stored once) and all `surface_history`.
 void write_checkpoint(const Comm& comm, const std::filesystem::path& file, CheckpointMeta meta,
                       ParticleStore& particles, const HistoryRecords& pair_history,
-                      const HistoryRecords& surface_history);
+                      const HistoryRecords& surface_history, std::span<const GridBlock> grids = {});
+
+/// Collective. Fills block.values for block.lo / block.n from /grid/<block.name>; false if
+/// the checkpoint has no such field; throws if its dims differ from block.dims.
+bool read_grid_block(const Comm& comm, const std::filesystem::path& file, GridBlock& block);
 
 /// Collective. Each rank reads an equal contiguous share of the particles into its owned
 /// range (ghosts cleared; mass, inv_mass, inv_inertia left for the caller to derive) and

@@ -58,6 +58,10 @@ class ParticleStore {
   /// frame of this rank. Pair separations use raw x and integer image differences so
   /// that every rank forms them with the same floating-point operations.
   std::vector<Int3> image;
+  /// Pore-water force held between coupling steps: each step adds
+  /// fluid_force - fluid_drag * v (the drag acts on the current velocity).
+  std::vector<Vec3> fluid_force;
+  std::vector<double> fluid_drag;  ///< drag coefficient c [kg/s]
 
   template <class Visitor>
   void for_each_field(Visitor&& visit) {
@@ -75,6 +79,8 @@ class ParticleStore {
     visit(FieldInfo{"torque", kMigrate | kCheckpoint}, torque);
     visit(FieldInfo{"x_list_ref", kGhostBuild | kMigrate | kCheckpoint}, x_list_ref);
     visit(FieldInfo{"image", kGhostBuild}, image);
+    visit(FieldInfo{"fluid_force", kMigrate | kCheckpoint | kOutput}, fluid_force);
+    visit(FieldInfo{"fluid_drag", kMigrate | kCheckpoint}, fluid_drag);
   }
 
   std::size_t size() const { return gid.size(); }

@@ -10,6 +10,7 @@
 #include "kerf/contact/material.hpp"
 #include "kerf/contact/pair_coeffs.hpp"
 #include "kerf/core/box.hpp"
+#include "kerf/coupling/pore_coupling.hpp"
 #include "kerf/geometry/surface_contacts.hpp"
 #include "kerf/parallel/comm.hpp"
 #include "kerf/parallel/decomposition.hpp"
@@ -49,6 +50,30 @@ struct TimeStepChoice {
   bool forced_unstable = false;
 };
 
+enum class FluidMode { Off, Drained, Darcy };
+
+/// Pore water of a run: the mode chosen (and why), the coupling schedule and, in darcy
+/// mode, the coupled pressure grid. Built by configure_fluid() once particles exist.
+struct FluidState {
+  std::string requested = "off";  ///< the deck's fluid.mode
+  FluidMode mode = FluidMode::Off;
+  std::string reason;             ///< why this mode (for the log and run.json)
+  std::int64_t interval = 10;     ///< DEM steps per pressure solve
+  std::int64_t max_interval = 0;  ///< stability limit at the start
+  CouplingMode limit_mode;        ///< the densest cell's coupling mode at the start
+  bool undrained = false;         ///< that mode is limited by the water's compressibility
+  bool forced_unstable = false;
+  double water_density = 1000.0;
+  double ambient_top = 0.0;  ///< absolute pressure at the top of the domain [Pa]
+  // Regime estimate at the start (doc/physics.md "Drained or not").
+  double mean_porosity = 0.0, mean_diameter = 0.0, permeability = 0.0;
+  double speed = 0.0, cut_depth = 0.0;
+  double consolidation = 0.0, peclet = 0.0, dilatancy_ratio = 0.0;
+  std::string regime;
+  std::unique_ptr<PoreCoupling> coupling;
+  std::vector<Vec3> surface_water_force;  ///< per surface, after the last exchange (tools only)
+};
+
 struct Simulation {
   Comm comm;
   std::string name;
@@ -84,6 +109,7 @@ struct Simulation {
   OutputControl output;
   GuardLimits guards;
   BalanceControl balance;
+  FluidState fluid;
 
   double dt() const { return time_step.dt; }
 };

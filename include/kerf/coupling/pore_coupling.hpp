@@ -1,0 +1,114 @@
+#pragma once
+// Two-way coupling of particles and the pore-pressure grid (module `coupling`; the one
+// place where particles and fluid meet; doc/physics.md "Coupling").
+//
+// Every coupling interval:
+//  1. particles -> cells: solid volume V_s and solid volume flux J = sum V_p v_p K, spread
+//     with the smoothing kernel (smoothing_kernel.hpp); porosity n = 1 - V_s / V_cell,
+//     skeleton velocity w = J / V_s where there is a skeleton (solid fraction above
+//     `skeleton_fraction`, ramped to zero below half of it: a suspended grain moves
+//     through still water), volumetric strain rate div w. A rigid translation gives
+//     w = const and no source, whatever the packing;
+//  2. the pressure step over the interval (PressureGrid, cavitation bound if set);
+//  3. cells -> particles: each cell's force per unit solid volume, the pressure gradient
+//     plus the drag of the water flowing through the skeleton, which balance because the
+//     water has no inertia: f = (-grad p + n rho_w g) / (1 - n) (the buoyancy in still
+//     water), spread to the grains with the deposit's kernel weights (its transpose), so
+//     the grains of a cell take exactly the cell's share and a bed takes the whole
+//     pressure drop; the grain's own drag on its motion relative to the skeleton,
+//     c (w - v) with the closure's coefficient c, acts on the current velocity each DEM
+//     step. The cell permeability is the closure's (kappa = n^2 mu / beta), so the grid
+//     and the grains see the same momentum exchange.
+// Cells whose centre lies in a tool (or within half a cell of it) are impermeable, carry
+// the tool's velocity and no source; the water force on a tool is the excess pressure
+// sampled 1.5 cells off its surface, integrated over its triangles, plus its buoyancy.
+#include <array>
+#include <functional>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "kerf/coupling/coupling_limit.hpp"
+#include "kerf/coupling/drag_closure.hpp"
+#include "kerf/fluid/permeability.hpp"
+#include "kerf/fluid/pressure_grid.hpp"
+#include "kerf/particles/particle_store.hpp"
+
+namespace kerf {
+
+struct CouplingSpec {
+  FluidGridSpec grid;
+  double kernel_half_width = 0.0;         ///< b [m]
+  double compressibility = 4.5e-10;       ///< beta_f [1/Pa]
+  double skeleton_compressibility = 0.0;  ///< C_s [1/Pa], added to the storage
+  KozenyCarman permeability;
+  double porosity_min = 0.2;       ///< porosity is clamped to [porosity_min, 1]
+  double skeleton_fraction = 0.1;  ///< solid fraction above which w = J / V_s holds fully
+  DragClosure closure = DragClosure::Darcy;
+  bool cavitation = true;
+  double vapour_pressure = 2.34e3;  ///< [Pa absolute]
+  double grain_density = 2650.0;    ///< rho_s for the stability estimate [kg/m^3]
+  double tool_permeability = 1.0e-20;
+};
+
+/// A tool as the coupling sees it, at its current pose.
+struct ToolShape {
+  std::function<double(const Vec3&)> signed_distance;  ///< negative inside
+  Vec3 velocity = Vec3::Zero();
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+struct CouplingStats {
+  double p_min = 0.0, p_max = 0.0;
+  double cavitated_volume = 0.0;
+  int iterations = 0;
+  double densest_porosity = 1.0;  ///< smallest skeleton-cell porosity of the last exchange (this rank)
+  double seconds_coarse_grain = 0.0, seconds_solve = 0.0, seconds_interpolate = 0.0;
+  std::int64_t exchanges = 0;
+};
+
+class PoreCoupling {
+ public:
+  PoreCoupling(MPI_Comm comm, const CouplingSpec& spec);
+
+  const CouplingSpec& spec() const { return spec_; }
+  PressureGrid& grid() { return *grid_; }
+  const PressureGrid& grid() const { return *grid_; }
+  /// Still water: the hydrostatic pressure of grid.hydrostatic in every cell.
+  void set_hydrostatic_pressure();
+  /// Steps 1-3 over dt_couple (collective).
+  void exchange(ParticleStore& particles, std::span<const ToolShape> tools, double dt_couple);
+  /// Step 1 only: porosity, permeability, storage, skeleton velocity and source (collective).
+  void coarse_grain(const ParticleStore& particles, std::span<const ToolShape> tools);
+  /// Step 3 only, from the current pressure (collective).
+  void interpolate(ParticleStore& particles);
+  /// Water force on each tool from the current pressure, on every rank (collective).
+  std::vector<Vec3> tool_forces(std::span<const ToolShape> tools);
+  /// The linearised coupling mode of the densest skeleton cell after coarse_grain(), the
+  /// stiffest one (collective).
+  CouplingMode densest_mode() const;
+  /// Mean porosity of the cells with a skeleton after coarse_grain() (collective; 0 if none).
+  double mean_skeleton_porosity() const;
+  const CouplingStats& stats() const { return stats_; }
+
+ private:
+  CellWindow particle_window(const ParticleStore& particles) const;
+  /// Force per unit solid volume in every owned cell (ForceX..Z) from the pressure.
+  void cell_forces();
+  /// Permeability of a packed cell consistent with the drag closure at Darcy flux |q|.
+  double cell_permeability(double porosity, double flux) const;
+  CellWindow clamp_window(const std::array<double, 3>& lo_cell, const std::array<double, 3>& hi_cell) const;
+
+  CouplingSpec spec_;
+  MPI_Comm comm_;
+  std::unique_ptr<PressureGrid> grid_;
+  CouplingStats stats_;
+  std::vector<double> window_values_;
+  double skeleton_porosity_sum_ = 0.0, skeleton_cells_ = 0.0;
+};
+
+/// Each DEM step: f += fluid_force - fluid_drag v on the owned particles.
+void add_held_fluid_forces(ParticleStore& particles);
+
+}  // namespace kerf

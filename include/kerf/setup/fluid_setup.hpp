@@ -1,0 +1,24 @@
+#pragma once
+// Deck -> pore water of a run (doc/physics.md "Pore water", doc/deck.md "fluid").
+// Needs the particles (mean diameter, bed porosity, cut depth), so it runs after they are
+// loaded and before anything is written; every input error is raised here.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "kerf/core/deck.hpp"
+#include "kerf/setup/simulation.hpp"
+
+namespace kerf {
+
+/// Resolves fluid.mode (auto picks drained or darcy from the regime estimate), builds
+/// the coupled pressure grid for darcy and checks the coupling stability limit.
+/// `petsc_args`: PETSc options from the command line (they win over fluid.petsc_options).
+/// `restart`: a checkpoint to take the pressure from (empty for a fresh run).
+void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc_args,
+                     const std::filesystem::path& restart);
+
+/// The tools of a run as the coupling sees them, at their current pose.
+std::vector<ToolShape> tool_shapes(const Simulation& sim);
+
+}  // namespace kerf

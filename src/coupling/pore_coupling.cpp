@@ -1,0 +1,421 @@
+#include "kerf/coupling/pore_coupling.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "kerf/coupling/smoothing_kernel.hpp"
+
+namespace kerf {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
+
+double smoothstep(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+// Fields moved to the particles' ranks for interpolation, in this order.
+constexpr FluidField kInterpolated[] = {FluidField::Porosity, FluidField::ForceX,    FluidField::ForceY,
+                                        FluidField::ForceZ,   FluidField::FluxX,     FluidField::FluxY,
+                                        FluidField::FluxZ,    FluidField::VelocityX, FluidField::VelocityY,
+                                        FluidField::VelocityZ};
+constexpr std::size_t kNumInterpolated = std::size(kInterpolated);
+constexpr FluidField kDeposited[] = {FluidField::SolidVolume, FluidField::SolidFluxX, FluidField::SolidFluxY,
+                                     FluidField::SolidFluxZ};
+
+// Trilinear weights of a point over the 8 surrounding cell centres of a window.
+struct Stencil {
+  std::size_t index[8];
+  double weight[8];
+};
+
+}  // namespace
+
+PoreCoupling::PoreCoupling(MPI_Comm comm, const CouplingSpec& spec)
+    : spec_(spec), comm_(comm), grid_(std::make_unique<PressureGrid>(comm, spec.grid)) {
+  if (spec_.cavitation) grid_->set_vapour_pressure(spec_.vapour_pressure);
+}
+
+void PoreCoupling::set_hydrostatic_pressure() {
+  const FluidGridSpec& g = spec_.grid;
+  grid_->set(FluidField::Pressure, [&](int i, int j, int k) {
+    return g.hydrostatic.pressure_at(grid_->centre(i, j, k), g.gravity, g.water_density);
+  });
+}
+
+double PoreCoupling::cell_permeability(double n, double flux) const {
+  const KozenyCarman& kc = spec_.permeability;
+  if (spec_.closure == DragClosure::Darcy || kc.fixed > 0.0 || n >= 1.0) return kc(n);
+  // Darcy's law with the closure's momentum exchange: -grad p = beta q / n^2, so
+  // kappa = n^2 mu / beta, beta = c (1 - n) / V_p of a grain of the permeability diameter.
+  DragInput in;
+  in.porosity = n;
+  in.permeability = kc(n);
+  in.diameter = kc.diameter * kc.sphericity;
+  in.volume = std::numbers::pi / 6.0 * in.diameter * in.diameter * in.diameter;
+  in.speed = flux / n;
+  in.viscosity = spec_.grid.viscosity;
+  in.density = spec_.grid.water_density;
+  const double beta = drag_coefficient(spec_.closure, in) * (1.0 - n) / in.volume;
+  return std::min(n * n * in.viscosity / beta, kc.kappa_max);
+}
+
+CellWindow PoreCoupling::clamp_window(const std::array<double, 3>& lo_cell,
+                                      const std::array<double, 3>& hi_cell) const {
+  CellWindow w;
+  for (std::size_t d = 0; d < 3; ++d) {
+    int lo = static_cast<int>(std::floor(lo_cell[d]));
+    int hi = static_cast<int>(std::floor(hi_cell[d]));
+    const int n = spec_.grid.cells[d];
+    if (!spec_.grid.periodic[d]) {
+      lo = std::clamp(lo, 0, n - 1);
+      hi = std::clamp(hi, 0, n - 1);
+    }
+    w.lo[d] = lo;
+    w.n[d] = std::max(0, hi - lo + 1);
+  }
+  return w;
+}
+
+CellWindow PoreCoupling::particle_window(const ParticleStore& p) const {
+  const FluidGridSpec& g = spec_.grid;
+  std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (std::size_t i = 0; i < p.n_owned(); ++i)
+    for (std::size_t d = 0; d < 3; ++d) {
+      const double u =
+          (p.x[i][static_cast<int>(d)] - g.lo[static_cast<int>(d)]) / g.spacing[static_cast<int>(d)];
+      const double reach = std::max(spec_.kernel_half_width / g.spacing[static_cast<int>(d)], 0.5);
+      lo[d] = std::min(lo[d], u - reach);
+      hi[d] = std::max(hi[d], u + reach);
+    }
+  if (p.n_owned() == 0) return CellWindow{};
+  return clamp_window(lo, hi);
+}
+
+void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShape> tools) {
+  const auto t0 = Clock::now();
+  const FluidGridSpec& g = spec_.grid;
+  const CellWindow w = particle_window(p);
+  const std::size_t nw = w.size();
+  std::vector<double> dep(4 * nw, 0.0);
+  for (std::size_t i = 0; i < p.n_owned(); ++i) {
+    KernelSpan1D span[3];
+    for (int d = 0; d < 3; ++d) {
+      const double u = (p.x[i][d] - g.lo[d]) / g.spacing[d];
+      span[d] = kernel_span_1d(u, spec_.kernel_half_width / g.spacing[d],
+                               g.cells[static_cast<std::size_t>(d)], g.periodic[static_cast<std::size_t>(d)]);
+    }
+    const double vp = sphere_volume(p.radius[i]);
+    const Vec3 flux = vp * p.v[i];
+    for (int c = 0; c < span[2].count; ++c)
+      for (int b = 0; b < span[1].count; ++b) {
+        const double wzy = span[2].w[c] * span[1].w[b];
+        for (int a = 0; a < span[0].count; ++a) {
+          const double wt = wzy * span[0].w[a];
+          const std::size_t at =
+              w.index(span[0].first + a - w.lo[0], span[1].first + b - w.lo[1], span[2].first + c - w.lo[2]);
+          dep[at] += wt * vp;
+          dep[nw + at] += wt * flux[0];
+          dep[2 * nw + at] += wt * flux[1];
+          dep[3 * nw + at] += wt * flux[2];
+        }
+      }
+  }
+  grid_->deposit(kDeposited, w, dep);
+
+  // Cell properties on the owned cells.
+  const CellWindow own = grid_->owned();
+  std::vector<double> vs(own.size()), jx(own.size()), jy(own.size()), jz(own.size());
+  std::vector<int> tool_of(own.size(), -1);
+  auto at = [&](int i, int j, int k) { return own.index(i - own.lo[0], j - own.lo[1], k - own.lo[2]); };
+  grid_->visit(FluidField::SolidVolume, [&](int i, int j, int k, double v) { vs[at(i, j, k)] = v; });
+  grid_->visit(FluidField::SolidFluxX, [&](int i, int j, int k, double v) { jx[at(i, j, k)] = v; });
+  grid_->visit(FluidField::SolidFluxY, [&](int i, int j, int k, double v) { jy[at(i, j, k)] = v; });
+  grid_->visit(FluidField::SolidFluxZ, [&](int i, int j, int k, double v) { jz[at(i, j, k)] = v; });
+  const double h_max = g.spacing.maxCoeff(), volume = g.cell_volume();
+  if (!tools.empty())
+    grid_->visit(FluidField::SolidVolume, [&](int i, int j, int k, double) {
+      const Vec3 c = grid_->centre(i, j, k);
+      for (std::size_t t = 0; t < tools.size(); ++t)
+        if (tools[t].signed_distance(c) < 0.5 * h_max) {
+          tool_of[at(i, j, k)] = static_cast<int>(t);
+          break;
+        }
+    });
+  auto porosity = [&](std::size_t a) { return std::clamp(1.0 - vs[a] / volume, spec_.porosity_min, 1.0); };
+  grid_->set(FluidField::Porosity, [&](int i, int j, int k) { return porosity(at(i, j, k)); });
+  // The inertial closures make the permeability depend on the flux: the last solve's.
+  std::vector<double> q2(own.size(), 0.0);
+  if (spec_.closure != DragClosure::Darcy && spec_.permeability.fixed <= 0.0)
+    for (FluidField q : {FluidField::FluxX, FluidField::FluxY, FluidField::FluxZ})
+      grid_->visit(q, [&](int i, int j, int k, double v) { q2[at(i, j, k)] += v * v; });
+  grid_->set(FluidField::Permeability, [&](int i, int j, int k) {
+    const std::size_t a = at(i, j, k);
+    return tool_of[a] >= 0 ? spec_.tool_permeability : cell_permeability(porosity(a), std::sqrt(q2[a]));
+  });
+  grid_->set(FluidField::Storage, [&](int i, int j, int k) {
+    return porosity(at(i, j, k)) * spec_.compressibility + spec_.skeleton_compressibility;
+  });
+  const double s = spec_.skeleton_fraction;
+  auto velocity = [&](int axis, const std::vector<double>& flux) {
+    return [&, axis](int i, int j, int k) {
+      const std::size_t a = at(i, j, k);
+      if (tool_of[a] >= 0) return tools[static_cast<std::size_t>(tool_of[a])].velocity[axis];
+      if (!(vs[a] > 0.0)) return 0.0;
+      return flux[a] / vs[a] * smoothstep((vs[a] / volume - 0.5 * s) / (0.5 * s));
+    };
+  };
+  grid_->set(FluidField::VelocityX, velocity(0, jx));
+  grid_->set(FluidField::VelocityY, velocity(1, jy));
+  grid_->set(FluidField::VelocityZ, velocity(2, jz));
+  grid_->divergence(FluidField::VelocityX, FluidField::VelocityY, FluidField::VelocityZ, FluidField::Source);
+  if (!tools.empty())
+    grid_->update(FluidField::Source,
+                  [&](int i, int j, int k, double q) { return tool_of[at(i, j, k)] >= 0 ? 0.0 : q; });
+
+  double densest = 1.0;
+  skeleton_porosity_sum_ = skeleton_cells_ = 0.0;
+  for (std::size_t a = 0; a < own.size(); ++a) {
+    if (tool_of[a] >= 0 || vs[a] / volume < s) continue;
+    const double n = porosity(a);
+    skeleton_porosity_sum_ += n;
+    skeleton_cells_ += 1.0;
+    densest = std::min(densest, n);
+  }
+  stats_.densest_porosity = densest;
+  stats_.seconds_coarse_grain += seconds_since(t0);
+}
+
+CouplingMode PoreCoupling::densest_mode() const {
+  double n = stats_.densest_porosity;
+  MPI_Allreduce(MPI_IN_PLACE, &n, 1, MPI_DOUBLE, MPI_MIN, comm_);
+  CouplingMode m;
+  m.h = spec_.grid.spacing.minCoeff();
+  m.rho_solid = spec_.grain_density;
+  m.porosity = n;
+  m.storage = n * spec_.compressibility + spec_.skeleton_compressibility;
+  m.kappa = cell_permeability(n, 0.0);
+  m.mu = spec_.grid.viscosity;
+  // Momentum exchange per unit volume at rest, beta = c (1 - n) / V_p, for a grain of the
+  // permeability diameter (for the Darcy closure exactly n^2 mu / kappa).
+  DragInput in;
+  in.porosity = n;
+  in.permeability = m.kappa;
+  in.diameter = spec_.permeability.diameter * spec_.permeability.sphericity;
+  in.volume = std::numbers::pi / 6.0 * in.diameter * in.diameter * in.diameter;
+  in.viscosity = m.mu;
+  in.density = spec_.grid.water_density;
+  m.exchange = n < 1.0 ? drag_coefficient(spec_.closure, in) * (1.0 - n) / in.volume : 0.0;
+  return m;
+}
+
+double PoreCoupling::mean_skeleton_porosity() const {
+  double mine[2] = {skeleton_porosity_sum_, skeleton_cells_}, all[2] = {0.0, 0.0};
+  MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, comm_);
+  return all[1] > 0.0 ? all[0] / all[1] : 0.0;
+}
+
+namespace {
+
+Stencil stencil_at(const FluidGridSpec& g, const CellWindow& w, const Vec3& x) {
+  int c0[3], c1[3];
+  double t[3];
+  for (int d = 0; d < 3; ++d) {
+    const auto du = static_cast<std::size_t>(d);
+    const double u = (x[d] - g.lo[d]) / g.spacing[d] - 0.5;
+    int i0 = static_cast<int>(std::floor(u));
+    t[d] = u - i0;
+    int i1 = i0 + 1;
+    if (!g.periodic[du]) {
+      const int n = g.cells[du];
+      if (i0 < 0) i0 = i1 = 0;
+      if (i1 > n - 1) i0 = i1 = n - 1;
+    }
+    // Window offsets; a point the window cannot hold takes the nearest window cell.
+    c0[d] = std::clamp(i0 - w.lo[d], 0, w.n[d] - 1);
+    c1[d] = std::clamp(i1 - w.lo[d], 0, w.n[d] - 1);
+  }
+  Stencil s;
+  int m = 0;
+  for (int c = 0; c < 2; ++c)
+    for (int b = 0; b < 2; ++b)
+      for (int a = 0; a < 2; ++a, ++m) {
+        s.index[m] = w.index(a ? c1[0] : c0[0], b ? c1[1] : c0[1], c ? c1[2] : c0[2]);
+        s.weight[m] = (a ? t[0] : 1.0 - t[0]) * (b ? t[1] : 1.0 - t[1]) * (c ? t[2] : 1.0 - t[2]);
+      }
+  return s;
+}
+
+double apply(const Stencil& s, const std::vector<double>& values, std::size_t field, std::size_t n) {
+  double sum = 0.0;
+  for (int m = 0; m < 8; ++m) sum += s.weight[m] * values[field * n + s.index[m]];
+  return sum;
+}
+
+}  // namespace
+
+void PoreCoupling::cell_forces() {
+  grid_->compute_gradients();
+  // Force on the grains per unit solid volume. The water has no inertia, so in each
+  // cell its pressure gradient, its weight and the drag of the grains balance:
+  //   n (grad p - rho_w g) = drag on the water = -(drag on the grains);
+  // the grains also feel (1 - n) grad p, so per unit solid volume
+  //   f = (-grad p + n rho_w g) / (1 - n),
+  // the buoyancy -rho_w g in still water. The grains of a cell get f with the deposit's
+  // kernel weights (its transpose), so together they take exactly the cell's
+  // -grad p + n rho_w g and a bed takes the whole pressure drop across it.
+  const CellWindow own = grid_->owned();
+  auto at = [&](int i, int j, int k) { return own.index(i - own.lo[0], j - own.lo[1], k - own.lo[2]); };
+  std::vector<double> n(own.size());
+  grid_->visit(FluidField::Porosity, [&](int i, int j, int k, double v) { n[at(i, j, k)] = v; });
+  const FluidField grads[3] = {FluidField::GradX, FluidField::GradY, FluidField::GradZ};
+  const FluidField forces[3] = {FluidField::ForceX, FluidField::ForceY, FluidField::ForceZ};
+  const double rho_w = spec_.grid.water_density;
+  for (int d = 0; d < 3; ++d) {
+    const double weight = rho_w * spec_.grid.gravity[d];
+    std::vector<double> f(own.size());
+    grid_->visit(grads[d], [&](int i, int j, int k, double grad) {
+      const std::size_t a = at(i, j, k);
+      f[a] = (-grad + n[a] * weight) / std::max(1.0 - n[a], 1.0e-3);
+    });
+    grid_->set(forces[d], [&](int i, int j, int k) { return f[at(i, j, k)]; });
+  }
+}
+
+void PoreCoupling::interpolate(ParticleStore& p) {
+  const auto t0 = Clock::now();
+  cell_forces();
+  const CellWindow w = particle_window(p);
+  grid_->gather(kInterpolated, w, window_values_);
+  const std::size_t nw = w.size();
+  const FluidGridSpec& g = spec_.grid;
+  double cell[kNumInterpolated];
+  for (std::size_t i = 0; i < p.n_owned(); ++i) {
+    KernelSpan1D span[3];
+    for (int d = 0; d < 3; ++d)
+      span[d] = kernel_span_1d((p.x[i][d] - g.lo[d]) / g.spacing[d], spec_.kernel_half_width / g.spacing[d],
+                               g.cells[static_cast<std::size_t>(d)], g.periodic[static_cast<std::size_t>(d)]);
+    std::fill(std::begin(cell), std::end(cell), 0.0);
+    for (int c = 0; c < span[2].count; ++c)
+      for (int b = 0; b < span[1].count; ++b)
+        for (int a = 0; a < span[0].count; ++a) {
+          const double wt = span[2].w[c] * span[1].w[b] * span[0].w[a];
+          const std::size_t at =
+              w.index(span[0].first + a - w.lo[0], span[1].first + b - w.lo[1], span[2].first + c - w.lo[2]);
+          for (std::size_t f = 0; f < kNumInterpolated; ++f) cell[f] += wt * window_values_[f * nw + at];
+        }
+    const double n = std::clamp(cell[0], spec_.porosity_min, 1.0);
+    const Vec3 force(cell[1], cell[2], cell[3]), q(cell[4], cell[5], cell[6]), wv(cell[7], cell[8], cell[9]);
+    const double vp = sphere_volume(p.radius[i]);
+    // The grain's own drag acts on its motion relative to the skeleton (held: c w; each
+    // step: -c v); the water's flow through the skeleton is in the cell force.
+    DragInput in;
+    in.porosity = n;
+    in.permeability = spec_.permeability(n);
+    in.diameter = 2.0 * p.radius[i];
+    in.volume = vp;
+    in.speed = (wv + q / n - p.v[i]).norm();
+    in.viscosity = g.viscosity;
+    in.density = g.water_density;
+    const double c = drag_coefficient(spec_.closure, in);
+    p.fluid_force[i] = vp * force + c * wv;
+    p.fluid_drag[i] = c;
+  }
+  stats_.seconds_interpolate += seconds_since(t0);
+}
+
+void PoreCoupling::exchange(ParticleStore& p, std::span<const ToolShape> tools, double dt_couple) {
+  coarse_grain(p, tools);
+  const auto t0 = Clock::now();
+  stats_.iterations = grid_->step(dt_couple);
+  stats_.p_min = grid_->min(FluidField::Pressure);
+  stats_.p_max = grid_->max(FluidField::Pressure);
+  stats_.cavitated_volume = grid_->cavitated_volume();
+  stats_.seconds_solve += seconds_since(t0);
+  interpolate(p);
+  ++stats_.exchanges;
+}
+
+std::vector<Vec3> PoreCoupling::tool_forces(std::span<const ToolShape> tools) {
+  const FluidGridSpec& g = spec_.grid;
+  int rank = 0;
+  MPI_Comm_rank(comm_, &rank);
+  const double h_max = g.spacing.maxCoeff(), h_min = g.spacing.minCoeff();
+  const double offset = 1.5 * h_max;
+  // Rank 0 samples every tool from one window around all of them.
+  CellWindow w;
+  if (rank == 0 && !tools.empty()) {
+    std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (const ToolShape& t : tools)
+      for (const Vec3& x : t.points)
+        for (std::size_t d = 0; d < 3; ++d) {
+          const int di = static_cast<int>(d);
+          const double u = (x[di] - g.lo[di]) / g.spacing[di];
+          const double reach = offset / g.spacing[di] + 1.0;
+          lo[d] = std::min(lo[d], u - reach);
+          hi[d] = std::max(hi[d], u + reach);
+        }
+    w = clamp_window(lo, hi);
+  }
+  std::vector<double> values;
+  constexpr FluidField kPressure[] = {FluidField::Pressure};
+  grid_->gather(kPressure, w, values, 1);
+  std::vector<double> out(3 * tools.size(), 0.0);
+  if (rank == 0) {
+    const Vec3 hi = g.hi();
+    for (std::size_t t = 0; t < tools.size(); ++t) {
+      const ToolShape& tool = tools[t];
+      Vec3 force = Vec3::Zero();
+      for (const auto& tri : tool.triangles) {
+        const Vec3 &a = tool.points[static_cast<std::size_t>(tri[0])],
+                   &b = tool.points[static_cast<std::size_t>(tri[1])],
+                   &c = tool.points[static_cast<std::size_t>(tri[2])];
+        Vec3 normal = (b - a).cross(c - a);
+        const double area = 0.5 * normal.norm();
+        if (!(area > 0.0)) continue;
+        normal.normalize();
+        const Vec3 centroid = (a + b + c) / 3.0;
+        if (tool.signed_distance(centroid + 1e-3 * h_min * normal) < 0.0) normal = -normal;
+        const double edge = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+        const int m = std::max(1, static_cast<int>(std::ceil(edge / (0.5 * h_min))));
+        const double sub_area = area / (m * m);
+        auto sample = [&](double s1, double s2) {
+          const Vec3 x = a + s1 / m * (b - a) + s2 / m * (c - a);
+          for (int d = 0; d < 3; ++d)
+            if (g.periodic[static_cast<std::size_t>(d)] && (x[d] < g.lo[d] || x[d] >= hi[d])) return;
+          const Vec3 probe = x + offset * normal;
+          const Stencil st = stencil_at(g, w, probe);
+          const double excess =
+              apply(st, values, 0, w.size()) - g.hydrostatic.pressure_at(probe, g.gravity, g.water_density);
+          const double p_surface = g.hydrostatic.pressure_at(x, g.gravity, g.water_density) + excess;
+          force -= p_surface * sub_area * normal;
+        };
+        for (int i = 0; i < m; ++i)
+          for (int j = 0; i + j < m; ++j) {
+            sample(i + 1.0 / 3.0, j + 1.0 / 3.0);
+            if (i + j + 1 < m) sample(i + 2.0 / 3.0, j + 2.0 / 3.0);
+          }
+      }
+      for (int d = 0; d < 3; ++d) out[3 * t + static_cast<std::size_t>(d)] = force[d];
+    }
+  }
+  MPI_Bcast(out.data(), static_cast<int>(out.size()), MPI_DOUBLE, 0, comm_);
+  std::vector<Vec3> forces(tools.size());
+  for (std::size_t t = 0; t < tools.size(); ++t) forces[t] = Vec3(out[3 * t], out[3 * t + 1], out[3 * t + 2]);
+  return forces;
+}
+
+void add_held_fluid_forces(ParticleStore& p) {
+  for (std::size_t i = 0; i < p.n_owned(); ++i) p.f[i] += p.fluid_force[i] - p.fluid_drag[i] * p.v[i];
+}
+
+}  // namespace kerf

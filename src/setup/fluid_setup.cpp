@@ -1,0 +1,255 @@
+#include "kerf/setup/fluid_setup.hpp"
+
+#include <petscsys.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "kerf/core/error.hpp"
+#include "kerf/core/log.hpp"
+#include "kerf/fluid/regime.hpp"
+#include "kerf/io/checkpoint.hpp"
+
+namespace kerf {
+
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+FluidFaceBC face_condition(const std::string& kind, double inflow) {
+  if (kind == "ambient") return {FluidFaceBC::Kind::Ambient, 0.0};
+  if (kind == "inflow") return {FluidFaceBC::Kind::Inflow, inflow};
+  return {FluidFaceBC::Kind::NoFlow, 0.0};
+}
+
+DragClosure closure_from_name(const std::string& name) {
+  if (name == "ergun") return DragClosure::Ergun;
+  if (name == "di_felice") return DragClosure::DiFelice;
+  return DragClosure::Darcy;
+}
+
+/// Unit vector against gravity (+z without gravity).
+Vec3 up_direction(const Vec3& g) { return g.norm() > 0.0 ? Vec3(-g / g.norm()) : Vec3(0.0, 0.0, 1.0); }
+
+void insert_petsc_options(const std::string& text, const char* source) {
+  if (text.empty()) return;
+  if (PetscOptionsInsertString(nullptr, text.c_str()) != 0)
+    throw InputError(source, "PETSc cannot parse the options \"" + text + "\"");
+}
+
+}  // namespace
+
+std::vector<ToolShape> tool_shapes(const Simulation& sim) {
+  std::vector<ToolShape> out;
+  for (const auto& s : sim.surfaces) {
+    if (!s->is_tool()) continue;
+    ToolShape t;
+    const Surface* surf = s.get();
+    t.signed_distance = [surf](const Vec3& x) {
+      Vec3 n, p;
+      return surf->signed_distance(x, n, p);
+    };
+    t.velocity = s->kinematics().velocity;
+    s->triangulate(t.points, t.triangles);
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc_args,
+                     const std::filesystem::path& restart) {
+  const DeckView f = deck.root().sub("fluid");
+  FluidState& fl = sim.fluid;
+  fl.requested = f.str("mode");
+  fl.surface_water_force.assign(sim.surfaces.size(), Vec3::Zero());
+  if (fl.requested == "off") {
+    fl.mode = FluidMode::Off;
+    fl.reason = "fluid.mode is off: dry";
+    return;
+  }
+  const double rho_w = f.real("density"), mu = f.real("viscosity");
+  const double g_head = sim.gravity.norm() > 0.0 ? sim.gravity.norm() : 9.81;
+  fl.water_density = rho_w;
+  fl.ambient_top = f.real("atmospheric_pressure") + rho_w * g_head * f.real("water_depth");
+
+  // Particle sizes, bed top and the lowest tool point, over all ranks.
+  const auto& p = sim.particles;
+  const Vec3 up = up_direction(sim.gravity);
+  double diam_sum = 0.0, top = -1e300;
+  for (std::size_t i = 0; i < p.n_owned(); ++i) {
+    diam_sum += 2.0 * p.radius[i];
+    top = std::max(top, p.x[i].dot(up) + p.radius[i]);
+  }
+  const std::int64_t count = sim.comm.sum(static_cast<std::int64_t>(p.n_owned()));
+  if (count == 0) throw InputError("fluid.mode", "pore water needs particles; the run has none");
+  const double d_mean = sim.comm.sum(diam_sum) / static_cast<double>(count);
+  top = sim.comm.max(top);
+  fl.mean_diameter = d_mean;
+
+  // Grid over the domain: every axis split evenly into cells of at least cell_size.
+  const double target = f.real("cell_size") > 0.0 ? f.real("cell_size") : 3.0 * d_mean;
+  if (target < 2.0 * d_mean)
+    throw InputError(f.key_path("cell_size"),
+                     fmt(target) + " m is below 2 mean particle diameters (" + fmt(2.0 * d_mean) +
+                         " m): Darcy averaging needs at least 2-3 grains across a cell; use >= " +
+                         fmt(2.0 * d_mean) + " m (3-5 diameters is usual)");
+  CouplingSpec spec;
+  FluidGridSpec& g = spec.grid;
+  g.lo = sim.box.lo;
+  for (int d = 0; d < 3; ++d) {
+    const double len = sim.box.hi[d] - sim.box.lo[d];
+    const int n = std::max(1, static_cast<int>(std::floor(len / target * (1.0 + 1e-12))));
+    g.cells[static_cast<std::size_t>(d)] = n;
+    g.spacing[d] = len / n;
+    g.periodic[static_cast<std::size_t>(d)] = sim.box.periodic[static_cast<std::size_t>(d)];
+  }
+  g.viscosity = mu;
+  g.water_density = rho_w;
+  g.gravity = sim.gravity;
+  // The still-water pressure is fl.ambient_top on the domain's top (along -gravity).
+  Vec3 x_ref = 0.5 * (sim.box.lo + sim.box.hi);
+  for (int d = 0; d < 3; ++d)
+    if (up[d] > 0.0)
+      x_ref[d] = sim.box.hi[d];
+    else if (up[d] < 0.0)
+      x_ref[d] = sim.box.lo[d];
+  g.hydrostatic.x_ref = x_ref;
+  g.hydrostatic.p_ref = fl.ambient_top;
+  const DeckView bc = f.sub("boundary");
+  const char* faces[6] = {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"};
+  for (std::size_t k = 0; k < 6; ++k) g.faces[k] = face_condition(bc.str(faces[k]), f.real("inflow_flux"));
+
+  spec.kernel_half_width = f.real("kernel_width") > 0.0 ? f.real("kernel_width") : 2.0 * d_mean;
+  if (spec.kernel_half_width / g.spacing.minCoeff() > 7.0)
+    throw InputError(f.key_path("kernel_width"), fmt(spec.kernel_half_width) +
+                                                     " m spans more than 7 cells each side; use a coarser "
+                                                     "fluid.cell_size or a narrower kernel");
+  spec.compressibility = f.real("compressibility");
+  spec.skeleton_compressibility = f.real("skeleton_compressibility");
+  spec.permeability.diameter =
+      f.real("permeability_diameter") > 0.0 ? f.real("permeability_diameter") : d_mean;
+  spec.permeability.sphericity = f.real("sphericity");
+  spec.permeability.kappa_max = f.real("permeability_max");
+  spec.permeability.fixed = f.real("permeability");
+  spec.porosity_min = f.real("porosity_min");
+  spec.skeleton_fraction = f.real("skeleton_fraction");
+  spec.closure = closure_from_name(f.str("closure"));
+  spec.cavitation = f.flag("cavitation");
+  spec.vapour_pressure = f.real("vapour_pressure");
+  const int mat = p.n_owned() > 0 ? p.material[0] : 0;
+  spec.grain_density = sim.comm.max(p.n_owned() > 0 ? sim.materials[mat].density : 0.0);
+  fl.interval = f.integer("coupling_interval");
+
+  // The lowest still-water pressure must stay above the vapour pressure.
+  double p_bottom = fl.ambient_top;
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 x((c & 1) ? sim.box.hi[0] : sim.box.lo[0], (c & 2) ? sim.box.hi[1] : sim.box.lo[1],
+                 (c & 4) ? sim.box.hi[2] : sim.box.lo[2]);
+    p_bottom = std::min(p_bottom, g.hydrostatic.pressure_at(x, g.gravity, rho_w));
+  }
+  if (spec.cavitation && spec.vapour_pressure >= p_bottom)
+    throw InputError(f.key_path("vapour_pressure"), fmt(spec.vapour_pressure) +
+                                                        " Pa is not below the still-water pressure (" +
+                                                        fmt(p_bottom) + " Pa): the water would boil");
+
+  insert_petsc_options(f.str_or("petsc_options", ""), "fluid.petsc_options");
+  insert_petsc_options(petsc_args, "command line");
+  auto coupling = std::make_unique<PoreCoupling>(sim.comm.raw(), spec);
+  const std::vector<ToolShape> tools = tool_shapes(sim);
+  coupling->coarse_grain(sim.particles, tools);
+
+  // Regime: pore-Peclet number and the drained dilatancy pressure over the effective stress.
+  fl.mean_porosity = coupling->mean_skeleton_porosity();
+  const double n_bed = fl.mean_porosity > 0.0 ? fl.mean_porosity : 0.4;
+  fl.permeability = spec.permeability(n_bed);
+  double low = 1e300;
+  for (const ToolShape& t : tools) {
+    fl.speed = std::max(fl.speed, t.velocity.norm());
+    for (const Vec3& x : t.points) low = std::min(low, x.dot(up));
+  }
+  fl.cut_depth =
+      f.real("cut_depth") > 0.0 ? f.real("cut_depth") : (tools.empty() ? 0.0 : std::max(0.0, top - low));
+  const PoreRegime r = pore_regime(fl.permeability, mu, n_bed, spec.compressibility,
+                                   spec.skeleton_compressibility, fl.speed, fl.cut_depth);
+  fl.consolidation = r.consolidation;
+  fl.peclet = r.peclet;
+  fl.regime = std::string(regime_name(r.regime));
+  const double submerged = std::max(std::abs(spec.grain_density - rho_w), 1.0) * (1.0 - n_bed) * g_head;
+  fl.dilatancy_ratio = mu * fl.speed * f.real("dilatancy") / (fl.permeability * submerged);
+
+  if (fl.requested == "drained") {
+    fl.mode = FluidMode::Drained;
+    fl.reason = "fluid.mode is drained: buoyancy only";
+  } else if (fl.requested == "darcy") {
+    fl.mode = FluidMode::Darcy;
+    fl.reason = "fluid.mode is darcy";
+  } else if (fl.peclet >= 1.0 || fl.dilatancy_ratio >= 0.01) {
+    fl.mode = FluidMode::Darcy;
+    fl.reason = "auto: not drained (Peclet " + fmt(fl.peclet) + ", dilatancy pressure ratio " +
+                fmt(fl.dilatancy_ratio) + " >= 0.01)";
+  } else {
+    fl.mode = FluidMode::Drained;
+    fl.reason = "auto: drained (Peclet " + fmt(fl.peclet) + " < 1, dilatancy pressure ratio " +
+                fmt(fl.dilatancy_ratio) + " < 0.01): buoyancy only, no pressure solve";
+  }
+  if (fl.mode != FluidMode::Darcy) return;
+
+  // Coupling stability (coupling_limit.hpp): the densest cell's mode must not grow.
+  fl.limit_mode = coupling->densest_mode();
+  fl.max_interval = max_coupling_interval(fl.limit_mode, sim.dt());
+  fl.undrained = coupling_undrained(
+      fl.limit_mode, static_cast<double>(std::max<std::int64_t>(fl.max_interval, 1)) * sim.dt());
+  if (fl.interval > fl.max_interval) {
+    const std::string why =
+        std::string("in the densest cell (porosity ") + fmt(fl.limit_mode.porosity) + ", permeability " +
+        fmt(fl.limit_mode.kappa) + " m^2) the force held between pressure solves " +
+        (fl.undrained ? "meets the pore water's compressibility (undrained: a stiff spring)"
+                      : "over-corrects the Darcy friction (drained: a stiff dashpot)") +
+        " and a disturbance grows " + fmt(coupling_amplification(fl.limit_mode, sim.dt(), fl.interval)) +
+        "-fold per interval";
+    if (!f.flag("allow_unstable_coupling"))
+      throw InputError(
+          f.key_path("coupling_interval"),
+          std::to_string(fl.interval) + " steps exceeds the coupling stability limit of " +
+              std::to_string(fl.max_interval) + " steps at dt = " + fmt(sim.dt()) + " s: " + why +
+              (fl.max_interval < 1 ? "; even 1 step is too long: lower time.dt"
+                                   : "; use fluid.coupling_interval <= " + std::to_string(fl.max_interval)) +
+              " (or fluid.allow_unstable_coupling: true to run anyway)");
+    fl.forced_unstable = true;
+    log::warn("fluid.coupling_interval " + std::to_string(fl.interval) + " exceeds the stability limit of " +
+              std::to_string(fl.max_interval) + " steps (" + why + "); running anyway as asked");
+  }
+
+  bool from_checkpoint = false;
+  if (!restart.empty()) {
+    GridBlock b;
+    b.name = "pressure";
+    const CellWindow own = coupling->grid().owned();
+    for (std::size_t d = 0; d < 3; ++d) {
+      b.dims[d] = g.cells[d];
+      b.lo[d] = own.lo[d];
+      b.n[d] = own.n[d];
+    }
+    from_checkpoint = read_grid_block(sim.comm, restart, b);
+    if (from_checkpoint)
+      coupling->grid().set(FluidField::Pressure, [&](int i, int j, int k) {
+        return b.values[own.index(i - own.lo[0], j - own.lo[1], k - own.lo[2])];
+      });
+    else
+      log::warn("the checkpoint holds no pore pressure: starting from still water");
+  }
+  if (!from_checkpoint) {
+    coupling->set_hydrostatic_pressure();
+    coupling->interpolate(sim.particles);  // buoyancy from the first step on
+  }
+  fl.coupling = std::move(coupling);
+}
+
+}  // namespace kerf

@@ -1,0 +1,328 @@
+// The coupling module against exact results: the smoothing kernel, the drag closures,
+// the coupling stability map, a rigid translation (no pressure) and steady flow through
+// a packed column (Darcy with Kozeny-Carman, Ergun). Runs on 1 and 2 ranks: particles
+// are dealt out over the ranks and the grid is decomposed by PETSc on its own.
+#include <gtest/gtest.h>
+#include <mpi.h>
+#include <petscsys.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "kerf/coupling/coupling_limit.hpp"
+#include "kerf/coupling/drag_closure.hpp"
+#include "kerf/coupling/pore_coupling.hpp"
+#include "kerf/coupling/smoothing_kernel.hpp"
+
+namespace kerf {
+namespace {
+
+int rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+int ranks() {
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
+double global_sum(double v) {
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return v;
+}
+double global_max(double v) {
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return v;
+}
+
+double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
+
+/// Keeps every ranks()-th particle of a list on this rank (all ranks hold the same list).
+ParticleStore deal(const std::vector<Vec3>& x, double radius, const Vec3& v = Vec3::Zero()) {
+  ParticleStore p;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (static_cast<int>(i % static_cast<std::size_t>(ranks())) == rank())
+      p.add_owned(static_cast<std::int64_t>(i), 0, radius, 1.0, x[i], v);
+  return p;
+}
+
+TEST(SmoothingKernel, WeightsSumToOneAndStayInsideClosedAxes) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.5, 10.5), b(0.2, 4.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double pos = u(rng), half = b(rng);
+    for (bool periodic : {false, true}) {
+      const KernelSpan1D s = kernel_span_1d(pos, half, 10, periodic);
+      double sum = 0.0;
+      for (int c = 0; c < s.count; ++c) {
+        EXPECT_GE(s.w[c], 0.0);
+        sum += s.w[c];
+      }
+      EXPECT_NEAR(sum, 1.0, 1e-14);
+      if (!periodic) {
+        EXPECT_GE(s.first, 0);
+        EXPECT_LE(s.first + s.count, 10);
+      }
+    }
+  }
+}
+
+// The kernel has a physical width: a cell's value is the exact integral of the same
+// smooth field, so 2 x 2 x 2 cells of a grid of half the size add up to the coarse cell.
+TEST(SmoothingKernel, FieldDoesNotDependOnTheCellSize) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Vec3 x(0.31 * 8, 0.77 * 8, 0.52 * 8);  // in coarse cells, grid of 8^3
+  const double half = 1.3;                     // coarse cells
+  double worst = 0.0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Vec3 p = x + Vec3(u(rng), u(rng), u(rng));
+    KernelSpan1D coarse[3], fine[3];
+    for (int d = 0; d < 3; ++d) {
+      coarse[d] = kernel_span_1d(p[d], half, 8, false);
+      fine[d] = kernel_span_1d(2.0 * p[d], 2.0 * half, 16, false);
+    }
+    for (int d = 0; d < 3; ++d)
+      for (int c = 0; c < coarse[d].count; ++c) {
+        const int cell = coarse[d].first + c;
+        double sum = 0.0;
+        for (int f = 0; f < fine[d].count; ++f)
+          if ((fine[d].first + f) / 2 == cell) sum += fine[d].w[f];
+        worst = std::max(worst, std::abs(sum - coarse[d].w[c]));
+      }
+  }
+  EXPECT_LT(worst, 1e-14);
+}
+
+TEST(DragClosure, LimitsMatchTheirFormulas) {
+  DragInput in;
+  in.diameter = 0.5e-3;
+  in.volume = std::numbers::pi / 6.0 * std::pow(in.diameter, 3);
+  in.viscosity = 1.0e-3;
+  in.density = 1000.0;
+  // Darcy: c (1 - n) / V = n^2 mu / kappa.
+  in.porosity = 0.4;
+  in.permeability = 2.47e-10;
+  EXPECT_NEAR(drag_coefficient(DragClosure::Darcy, in) * 0.6 / in.volume, 0.16e-3 / 2.47e-10,
+              1e-6 * 0.16e-3 / 2.47e-10);
+  // Ergun at rest: 150 (1 - n)^2 mu / (n D^2) per unit volume.
+  const double ergun = 150.0 * 0.36 * 1.0e-3 / (0.4 * 0.25e-6);
+  EXPECT_NEAR(drag_coefficient(DragClosure::Ergun, in) * 0.6 / in.volume, ergun, 1e-9 * ergun);
+  // Di Felice for a lone sphere (n = 1) at vanishing Reynolds number: Dallavalle's
+  // C_d = 4.8^2 / Re, 0.96 of Stokes' 3 pi mu D.
+  in.porosity = 1.0;
+  in.speed = 1e-12;
+  const double stokes = 3.0 * std::numbers::pi * in.viscosity * in.diameter;
+  EXPECT_NEAR(drag_coefficient(DragClosure::DiFelice, in) / stokes, 0.96, 1e-4);
+}
+
+// Drained limit (no storage): the mode is the same at every wavenumber and grows once
+// the held Darcy force over-corrects: 1 - (1 - a^N) / n^2 < -1.
+TEST(CouplingLimit, DrainedLimitHasItsClosedForm) {
+  CouplingMode m;
+  m.h = 1e-3;
+  m.rho_solid = 2650.0;
+  m.porosity = 0.4;
+  m.storage = 0.0;
+  m.kappa = 1e-10;
+  m.mu = 1e-3;
+  m.exchange = m.porosity * m.porosity * m.mu / m.kappa;
+  const double dt = 1e-6;
+  const double a = 1.0 - m.exchange * dt / (m.rho_solid * (1.0 - m.porosity));
+  const double n_exact = std::log(1.0 - 2.0 * m.porosity * m.porosity) / std::log(a);
+  const long n_max = max_coupling_interval(m, dt);
+  EXPECT_EQ(n_max, static_cast<long>(std::floor(n_exact)));
+  EXPECT_LE(coupling_amplification(m, dt, n_max), 1.0);
+  EXPECT_GT(coupling_amplification(m, dt, n_max + 1), 1.0);
+  // Loose packings (n^2 > 1/2) cannot over-correct in this limit.
+  m.porosity = 0.75;
+  m.exchange = m.porosity * m.porosity * m.mu / m.kappa;
+  EXPECT_GE(max_coupling_interval(m, dt, 1000), 1000);
+}
+
+// Undrained limit (impermeable, no drag): the water is a spring of modulus 1/S over the
+// shortest resolved wave, k = 1/h, acting on the solid mass rho' = rho_s (1 - n):
+// omega^2 = k^2 / (rho' S); a force held for T is stable while T < 2 h sqrt(rho' S).
+TEST(CouplingLimit, UndrainedLimitIsTheSpringOfTheWater) {
+  CouplingMode m;
+  m.h = 5e-3;
+  m.porosity = 0.4;
+  m.storage = 0.4 * 4.5e-10;
+  m.kappa = 1e-30;
+  m.exchange = 0.0;
+  const double dt = 1e-8;
+  const double t_spring = 2.0 * m.h * std::sqrt(m.rho_solid * (1.0 - m.porosity) * m.storage);
+  const double t_max = static_cast<double>(max_coupling_interval(m, dt)) * dt;
+  EXPECT_NEAR(t_max / t_spring, 1.0, 0.02);
+}
+
+CouplingSpec column_spec(const std::array<int, 3>& cells, double h) {
+  CouplingSpec spec;
+  spec.grid.cells = cells;
+  spec.grid.spacing = Vec3::Constant(h);
+  spec.grid.hydrostatic.p_ref = 1.0e5;
+  spec.cavitation = false;
+  return spec;
+}
+
+// A non-uniform packing translated rigidly through an undrained grid: the coarse-grained
+// porosity of every cell changes, but the skeleton does not deform, so no pressure.
+TEST(Coupling, RigidTranslationMakesNoPressure) {
+  CouplingSpec spec = column_spec({8, 4, 4}, 2.5e-3);
+  spec.grid.periodic = {true, true, false};
+  spec.kernel_half_width = 2.0e-3;
+  spec.permeability.fixed = 1e-20;  // undrained: any spurious source would show
+  const double r = 0.5e-3;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> ux(0.0, 0.02), uy(0.0, 0.01), uz(r, 0.01 - r), keep(0.0, 1.0);
+  std::vector<Vec3> x;
+  for (int tries = 0; tries < 200000 && x.size() < 900; ++tries) {
+    const Vec3 c(ux(rng), uy(rng), uz(rng));
+    if (c[0] > 0.01 && keep(rng) < 0.6) continue;  // denser in the first half
+    bool free = true;
+    for (const Vec3& o : x) {
+      Vec3 d = c - o;
+      d[0] -= 0.02 * std::round(d[0] / 0.02);
+      d[1] -= 0.01 * std::round(d[1] / 0.01);
+      if (d.squaredNorm() < 4.0 * r * r) {
+        free = false;
+        break;
+      }
+    }
+    if (free) x.push_back(c);
+  }
+  const Vec3 speed(0.2, 0.0, 0.0);
+  ParticleStore p = deal(x, r, speed);
+  PoreCoupling coupling(MPI_COMM_WORLD, spec);
+  coupling.set_hydrostatic_pressure();
+  const double dt = 2.5e-4;  // 50 um of travel per exchange
+  std::vector<double> n_first;
+  coupling.coarse_grain(p, {});
+  coupling.grid().visit(FluidField::Porosity, [&](int, int, int, double n) { n_first.push_back(n); });
+  const double solid = global_sum(static_cast<double>(p.n_owned()) * sphere_volume(r));
+  // The deposit conserves solid volume exactly (the field holds volume per cell).
+  const double deposited = coupling.grid().integral(FluidField::SolidVolume) / spec.grid.cell_volume();
+  EXPECT_NEAR(deposited, solid, 1e-12 * solid);
+  const double n_mean = 1.0 - solid / (0.02 * 0.01 * 0.01);
+  double max_excess = 0.0, porosity_change = 0.0;
+  for (int step = 0; step < 20; ++step) {
+    coupling.exchange(p, {}, dt);
+    for (std::size_t i = 0; i < p.n_owned(); ++i) {
+      p.x[i] += speed * dt;
+      if (p.x[i][0] >= 0.02) p.x[i][0] -= 0.02;
+    }
+    coupling.grid().visit(FluidField::Pressure, [&](int, int, int, double v) {
+      max_excess = std::max(max_excess, std::abs(v - 1.0e5));
+    });
+  }
+  std::size_t c = 0;
+  coupling.grid().visit(FluidField::Porosity, [&](int, int, int, double n) {
+    porosity_change = std::max(porosity_change, std::abs(n - n_first[c++]));
+  });
+  max_excess = global_max(max_excess);
+  porosity_change = global_max(porosity_change);
+  const double compression = 0.001 / (n_mean * spec.compressibility);
+  EXPECT_GT(porosity_change, 0.02);  // the cells did see the packing move through
+  EXPECT_LT(max_excess, 0.01 * compression) << "0.1% compression would give " << compression << " Pa";
+}
+
+struct ColumnResult {
+  double gradient = 0.0;   ///< -dp/dz over the bed interior [Pa/m]
+  double porosity = 0.0;   ///< exact porosity of the lattice
+  double bed_force = 0.0;  ///< sum of fluid forces on the grains, along z [N]
+  double drop_area = 0.0;  ///< (p below the bed - p above) x cross-section [N]
+};
+
+// Simple cubic lattice of touching 0.5 mm grains, 6 x 6 across a periodic column and 24
+// layers high, with open water above and below; a Darcy flux enters at the bottom.
+ColumnResult packed_column(DragClosure closure, double flux, int exchanges) {
+  constexpr double d = 0.5e-3;
+  constexpr int across = 6, layers = 24;
+  const double h = 3.0 * d, z_bed = 4 * h;
+  CouplingSpec spec = column_spec({2, 2, 24 + 8}, h);
+  spec.grid.periodic = {true, true, false};
+  spec.grid.faces[4] = {FluidFaceBC::Kind::Inflow, flux};
+  spec.grid.faces[5] = {FluidFaceBC::Kind::Ambient, 0.0};
+  spec.kernel_half_width = 2.0 * d;
+  spec.permeability.diameter = d;
+  spec.porosity_min = 0.1;
+  spec.closure = closure;
+  std::vector<Vec3> x;
+  for (int k = 0; k < layers; ++k)
+    for (int j = 0; j < across; ++j)
+      for (int i = 0; i < across; ++i) x.emplace_back((i + 0.5) * d, (j + 0.5) * d, z_bed + (k + 0.5) * d);
+  ParticleStore p = deal(x, 0.5 * d);
+  PoreCoupling coupling(MPI_COMM_WORLD, spec);
+  coupling.set_hydrostatic_pressure();
+  for (int e = 0; e < exchanges; ++e) coupling.exchange(p, {}, 1.0);  // steady: storage is negligible
+  ColumnResult out;
+  out.porosity = 1.0 - std::numbers::pi / 6.0;
+  // Fit the cells at least two cells inside the bed (beyond the kernel's reach).
+  double sz = 0, sp = 0, szz = 0, szp = 0, cnt = 0, below = 0, above = 0;
+  const double top = z_bed + layers * d;
+  coupling.grid().visit(FluidField::Pressure, [&](int i, int j, int k, double v) {
+    const double z = (k + 0.5) * h;
+    if (i == 0 && j == 0 && k == 1) below = v;
+    if (i == 0 && j == 0 && k == 30) above = v;
+    if (z < z_bed + 2 * h || z > top - 2 * h || i != 0 || j != 0) return;
+    sz += z;
+    sp += v;
+    szz += z * z;
+    szp += z * v;
+    cnt += 1;
+  });
+  double sums[6] = {sz, sp, szz, szp, cnt, below + above};
+  MPI_Allreduce(MPI_IN_PLACE, sums, 5, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  below = global_sum(below);
+  above = global_sum(above);
+  out.gradient = -(sums[4] * sums[3] - sums[0] * sums[1]) / (sums[4] * sums[2] - sums[0] * sums[0]);
+  // Open-water cells carry no drop: the pressure below minus above is the bed's.
+  out.drop_area = (below - above) * (across * d) * (across * d);
+  double fz = 0.0;
+  for (std::size_t i = 0; i < p.n_owned(); ++i) fz += p.fluid_force[i][2] - p.fluid_drag[i] * p.v[i][2];
+  out.bed_force = global_sum(fz);
+  return out;
+}
+
+TEST(Coupling, PackedColumnFollowsDarcyWithKozenyCarman) {
+  constexpr double d = 0.5e-3, mu = 1e-3, q = 1e-3;
+  const ColumnResult r = packed_column(DragClosure::Darcy, q, 2);
+  const double n = r.porosity;
+  const double kappa = d * d * n * n * n / (180.0 * (1.0 - n) * (1.0 - n));
+  const double expected = mu * q / kappa;
+  EXPECT_NEAR(r.gradient / expected, 1.0, 0.05) << "kerf " << r.gradient << " Pa/m, Darcy-KC " << expected;
+  // The grains take the whole drop: the fluid force on the bed is the drop times the area.
+  // The grains take the whole drop: the fluid force on the bed is the drop times the area.
+  EXPECT_NEAR(r.bed_force / r.drop_area, 1.0, 0.01);
+  if (rank() == 0)
+    std::printf("Darcy-KC column: gradient %.6g Pa/m (expected %.6g, ratio %.4f), bed force / drop %.4f\n",
+                r.gradient, expected, r.gradient / expected, r.bed_force / r.drop_area);
+}
+
+TEST(Coupling, PackedColumnFollowsErgunAtHigherFlux) {
+  constexpr double d = 0.5e-3, mu = 1e-3, rho = 1000.0, q = 0.05;  // Re_p = 25
+  const ColumnResult r = packed_column(DragClosure::Ergun, q, 30);
+  const double n = r.porosity, s = 1.0 - n;
+  const double expected =
+      150.0 * s * s * mu * q / (n * n * n * d * d) + 1.75 * s * rho * q * q / (n * n * n * d);
+  EXPECT_NEAR(r.gradient / expected, 1.0, 0.05) << "kerf " << r.gradient << " Pa/m, Ergun " << expected;
+  EXPECT_NEAR(r.bed_force / r.drop_area, 1.0, 0.01);
+  if (rank() == 0)
+    std::printf("Ergun column: gradient %.6g Pa/m (expected %.6g, ratio %.4f), bed force / drop %.4f\n",
+                r.gradient, expected, r.gradient / expected, r.bed_force / r.drop_area);
+}
+
+}  // namespace
+}  // namespace kerf
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  PetscInitialize(&argc, &argv, nullptr, nullptr);
+  const int result = RUN_ALL_TESTS();
+  PetscFinalize();
+  return result;
+}
