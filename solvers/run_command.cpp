@@ -149,10 +149,16 @@ void report_start(const Simulation& sim, Engine& engine, bool resumed) {
       << c.kernel_half_width << " m, closure " << closure_name(c.closure) << ", ambient " << fl.ambient_top
       << " Pa at the top"
       << (c.cavitation ? ", cavitation at " + std::to_string(c.vapour_pressure) + " Pa" : "") << "\n"
-      << "  coupling    every " << fl.interval << " steps (stability limit " << fl.max_interval
-      << " steps from the densest cell, porosity " << fl.limit_mode.porosity << ", "
-      << (fl.undrained ? "undrained" : "drained") << ")"
-      << (fl.forced_unstable ? "  ** ABOVE THE STABLE LIMIT **" : "") << "\n";
+      << "  coupling    every " << fl.interval << " steps ";
+    if (fl.limit_mode.porosity >= 1.0)
+      s << "(no skeleton in the water: no stability limit)";
+    else if (fl.max_interval >= 1000000)
+      s << "(no stability limit: the densest cell, porosity " << fl.limit_mode.porosity
+        << ", is too loose for the held force to over-correct)";
+    else
+      s << "(stability limit " << fl.max_interval << " steps from the densest cell, porosity "
+        << fl.limit_mode.porosity << ", " << (fl.undrained ? "undrained" : "drained") << ")";
+    s << (fl.forced_unstable ? "  ** ABOVE THE STABLE LIMIT **" : "") << "\n";
   }
   for (const auto& surf : sim.surfaces)
     s << "  surface     " << surf->name() << ": " << surf->describe() << "\n";

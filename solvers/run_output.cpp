@@ -143,6 +143,36 @@ void RunOutput::write_vtk() {
     meshes.push_back(std::move(m));
   }
   vtk_.write_surfaces(sim_.step, sim_.time, meshes);
+  if (sim_.fluid.mode == FluidMode::Darcy) write_fluid_vtk();
+}
+
+void RunOutput::write_fluid_vtk() {
+  PressureGrid& grid = sim_.fluid.coupling->grid();
+  grid.compute_gradients();  // Darcy flux of the current pressure
+  const FluidGridSpec& g = grid.spec();
+  CellGridPiece piece;
+  piece.origin = g.lo;
+  piece.spacing = g.spacing;
+  piece.dims = g.cells;
+  const CellWindow own = grid.owned();
+  piece.lo = own.lo;
+  piece.n = own.n;
+  const std::pair<const char*, FluidField> fields[] = {
+      {"pressure", FluidField::Pressure},         {"porosity", FluidField::Porosity},
+      {"permeability", FluidField::Permeability}, {"darcy_flux_x", FluidField::FluxX},
+      {"darcy_flux_y", FluidField::FluxY},        {"darcy_flux_z", FluidField::FluxZ},
+      {"strain_rate", FluidField::Source}};
+  for (const auto& [name, field] : fields) piece.fields.emplace_back(name, cell_block(field, name).values);
+  // Excess over still water and the cavitated flag, for colouring in ParaView.
+  std::vector<double> excess(own.size()), cavitated(own.size());
+  grid.visit(FluidField::Pressure, [&](int i, int j, int k, double p) {
+    const std::size_t a = own.index(i - own.lo[0], j - own.lo[1], k - own.lo[2]);
+    excess[a] = p - g.hydrostatic.pressure_at(grid.centre(i, j, k), g.gravity, g.water_density);
+    cavitated[a] = grid.cavitated(p) ? 1.0 : 0.0;
+  });
+  piece.fields.emplace_back("excess_pressure", std::move(excess));
+  piece.fields.emplace_back("cavitated", std::move(cavitated));
+  vtk_.write_cells(sim_.step, sim_.time, piece);
 }
 
 void RunOutput::write_checkpoint_now(const std::filesystem::path& file) {

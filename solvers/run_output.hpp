@@ -37,6 +37,7 @@ class RunOutput {
  private:
   void write_series_row();
   void write_vtk();
+  void write_fluid_vtk();
   std::vector<std::string> series_columns() const;
   /// This rank's cells of a pore-water field (darcy mode).
   GridBlock cell_block(FluidField field, const std::string& name) const;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 
 #include "kerf/coupling/smoothing_kernel.hpp"
 
@@ -107,6 +108,12 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
   const CellWindow w = particle_window(p);
   const std::size_t nw = w.size();
   std::vector<double> dep(4 * nw, 0.0);
+  // Every contribution is rounded to a whole number of quanta (2^-50 of a full cell),
+  // and whole numbers below 2^53 add exactly in any order: the deposit is the same bits
+  // whichever rank holds which particle, so a restart, whose partition differs, and any
+  // rank count deposit identically.
+  const double volume = g.cell_volume();
+  const double q_volume = std::ldexp(volume, -50), q_flux = std::ldexp(volume * spec_.velocity_scale, -50);
   for (std::size_t i = 0; i < p.n_owned(); ++i) {
     KernelSpan1D span[3];
     for (int d = 0; d < 3; ++d) {
@@ -123,14 +130,17 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
           const double wt = wzy * span[0].w[a];
           const std::size_t at =
               w.index(span[0].first + a - w.lo[0], span[1].first + b - w.lo[1], span[2].first + c - w.lo[2]);
-          dep[at] += wt * vp;
-          dep[nw + at] += wt * flux[0];
-          dep[2 * nw + at] += wt * flux[1];
-          dep[3 * nw + at] += wt * flux[2];
+          dep[at] += std::nearbyint(wt * vp / q_volume);
+          dep[nw + at] += std::nearbyint(wt * flux[0] / q_flux);
+          dep[2 * nw + at] += std::nearbyint(wt * flux[1] / q_flux);
+          dep[3 * nw + at] += std::nearbyint(wt * flux[2] / q_flux);
         }
       }
   }
   grid_->deposit(kDeposited, w, dep);
+  grid_->update(FluidField::SolidVolume, [&](int, int, int, double v) { return v * q_volume; });
+  for (FluidField f : {FluidField::SolidFluxX, FluidField::SolidFluxY, FluidField::SolidFluxZ})
+    grid_->update(f, [&](int, int, int, double v) { return v * q_flux; });
 
   // Cell properties on the owned cells.
   const CellWindow own = grid_->owned();
@@ -141,7 +151,7 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
   grid_->visit(FluidField::SolidFluxX, [&](int i, int j, int k, double v) { jx[at(i, j, k)] = v; });
   grid_->visit(FluidField::SolidFluxY, [&](int i, int j, int k, double v) { jy[at(i, j, k)] = v; });
   grid_->visit(FluidField::SolidFluxZ, [&](int i, int j, int k, double v) { jz[at(i, j, k)] = v; });
-  const double h_max = g.spacing.maxCoeff(), volume = g.cell_volume();
+  const double h_max = g.spacing.maxCoeff();
   if (!tools.empty())
     grid_->visit(FluidField::SolidVolume, [&](int i, int j, int k, double) {
       const Vec3 c = grid_->centre(i, j, k);
@@ -214,7 +224,8 @@ CouplingMode PoreCoupling::densest_mode() const {
   in.volume = std::numbers::pi / 6.0 * in.diameter * in.diameter * in.diameter;
   in.viscosity = m.mu;
   in.density = spec_.grid.water_density;
-  m.exchange = n < 1.0 ? drag_coefficient(spec_.closure, in) * (1.0 - n) / in.volume : 0.0;
+  m.exchange =
+      n < 1.0 ? drag_coefficient(spec_.closure, in) * (1.0 - n) / in.volume : 0.0;  // n = 1: no skeleton
   return m;
 }
 
@@ -285,7 +296,10 @@ void PoreCoupling::cell_forces() {
     std::vector<double> f(own.size());
     grid_->visit(grads[d], [&](int i, int j, int k, double grad) {
       const std::size_t a = at(i, j, k);
-      f[a] = (-grad + n[a] * weight) / std::max(1.0 - n[a], 1.0e-3);
+      // -rho_w g - (grad p - rho_w g) / (1 - n): the buoyancy exactly, and the flow's
+      // drag bounded in nearly empty cells, whose grains then see at most 1000 times
+      // the cell's Darcy gradient.
+      f[a] = -weight - (grad - weight) / std::max(1.0 - n[a], 1.0e-3);
     });
     grid_->set(forces[d], [&](int i, int j, int k) { return f[at(i, j, k)]; });
   }
@@ -390,8 +404,13 @@ std::vector<Vec3> PoreCoupling::tool_forces(std::span<const ToolShape> tools) {
         const double sub_area = area / (m * m);
         auto sample = [&](double s1, double s2) {
           const Vec3 x = a + s1 / m * (b - a) + s2 / m * (c - a);
-          for (int d = 0; d < 3; ++d)
-            if (g.periodic[static_cast<std::size_t>(d)] && (x[d] < g.lo[d] || x[d] >= hi[d])) return;
+          // One period of a tool that reaches across a periodic axis; faces lying on the
+          // period's bounds (to a thousandth of a cell) are inside a tool that spans it.
+          for (int d = 0; d < 3; ++d) {
+            const double tol = 1e-3 * g.spacing[d];
+            if (g.periodic[static_cast<std::size_t>(d)] && (x[d] <= g.lo[d] + tol || x[d] >= hi[d] - tol))
+              return;
+          }
           const Vec3 probe = x + offset * normal;
           const Stencil st = stencil_at(g, w, probe);
           const double excess =

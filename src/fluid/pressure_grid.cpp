@@ -450,7 +450,10 @@ void PressureGrid::divergence(FluidField fx, FluidField fy, FluidField fz, Fluid
 
 PressureGrid::Transfer& PressureGrid::prepare_window(const CellWindow& w, int slot) {
   Transfer& t = transfers_.at(static_cast<std::size_t>(slot));
-  if (t.scatter != nullptr && w == t.window) return t;
+  // VecScatterCreate is collective: rebuild on every rank when any rank's window moved.
+  int changed = t.scatter == nullptr || !(w == t.window) ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &changed, 1, MPI_INT, MPI_MAX, comm_);
+  if (changed == 0) return t;
   VecScatterDestroy(&t.scatter);
   VecDestroy(&t.values);
   t.window = w;

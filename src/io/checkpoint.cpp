@@ -441,6 +441,7 @@ void read_particles(const H5File& f, const Comm& comm, ParticleStore& particles)
     if (!(info.flags & kCheckpoint)) return;
     const std::string path = "/particles/" + std::string(info.name);
     // A bed prepared without pore water holds no held fluid forces: they start at zero.
+    // (resize above zeroed them)
     if (info.name.starts_with("fluid_") && H5Lexists(f.file.get(), path.c_str(), H5P_DEFAULT) <= 0) return;
     using T = typename std::decay_t<decltype(column)>::value_type;
     read_table<typename FieldColumns<T>::Scalar>(f, path, column.data(), rows, field_shape<T>());
@@ -606,8 +607,14 @@ bool read_grid_block(const Comm& comm, const fs::path& file, GridBlock& b) {
   H5Id space = f.checked(H5Dget_space(dset.get()), H5Sclose, "get the space of " + path);
   hsize_t dims[3] = {0, 0, 0};
   if (H5Sget_simple_extent_ndims(space.get()) != 3 ||
-      H5Sget_simple_extent_dims(space.get(), dims, nullptr) != 3 ||
-      dims[0] != static_cast<hsize_t>(b.dims[2]) || dims[1] != static_cast<hsize_t>(b.dims[1]) ||
+      H5Sget_simple_extent_dims(space.get(), dims, nullptr) != 3)
+    f.fail(path + " is not a 3-D grid field");
+  if (b.dims == std::array<std::int64_t, 3>{0, 0, 0})  // the whole field, as stored
+    for (std::size_t d = 0; d < 3; ++d) {
+      b.dims[d] = b.n[d] = static_cast<std::int64_t>(dims[2 - d]);
+      b.lo[d] = 0;
+    }
+  if (dims[0] != static_cast<hsize_t>(b.dims[2]) || dims[1] != static_cast<hsize_t>(b.dims[1]) ||
       dims[2] != static_cast<hsize_t>(b.dims[0]))
     f.fail(path + " has other dimensions than this run's grid");
   b.values.assign(static_cast<std::size_t>(b.n[0] * b.n[1] * b.n[2]), 0.0);

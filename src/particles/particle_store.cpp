@@ -5,7 +5,11 @@
 namespace kerf {
 
 void ParticleStore::resize(std::size_t n) {
+  const std::size_t old = size();
   for_each_field([n](const FieldInfo&, auto& column) { column.resize(n); });
+  // Eigen vectors are not zeroed by value-initialisation; the held fluid force is the
+  // one Vec3 field a new particle may carry unset (dry runs never write it).
+  for (std::size_t i = old; i < n; ++i) fluid_force[i].setZero();
   if (n_owned_ > n) n_owned_ = n;
 }
 

@@ -82,20 +82,24 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
   // Particle sizes, bed top and the lowest tool point, over all ranks.
   const auto& p = sim.particles;
   const Vec3 up = up_direction(sim.gravity);
-  double diam_sum = 0.0, top = -1e300;
+  // The mean diameter sets the default cell and kernel sizes: summed in whole
+  // nanometres, so it is the same bits however the particles are spread over ranks
+  // (a restart must rebuild exactly the same grid and kernel).
+  std::int64_t diam_nm = 0;
+  double top = -1e300;
   for (std::size_t i = 0; i < p.n_owned(); ++i) {
-    diam_sum += 2.0 * p.radius[i];
+    diam_nm += std::llround(2.0 * p.radius[i] * 1e9);
     top = std::max(top, p.x[i].dot(up) + p.radius[i]);
   }
   const std::int64_t count = sim.comm.sum(static_cast<std::int64_t>(p.n_owned()));
   if (count == 0) throw InputError("fluid.mode", "pore water needs particles; the run has none");
-  const double d_mean = sim.comm.sum(diam_sum) / static_cast<double>(count);
+  const double d_mean = static_cast<double>(sim.comm.sum(diam_nm)) * 1e-9 / static_cast<double>(count);
   top = sim.comm.max(top);
   fl.mean_diameter = d_mean;
 
   // Grid over the domain: every axis split evenly into cells of at least cell_size.
   const double target = f.real("cell_size") > 0.0 ? f.real("cell_size") : 3.0 * d_mean;
-  if (target < 2.0 * d_mean)
+  if (target < 2.0 * d_mean * (1.0 - 1e-9))
     throw InputError(f.key_path("cell_size"),
                      fmt(target) + " m is below 2 mean particle diameters (" + fmt(2.0 * d_mean) +
                          " m): Darcy averaging needs at least 2-3 grains across a cell; use >= " +

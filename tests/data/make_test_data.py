@@ -6,6 +6,11 @@ gas_2k.csv   2000 spheres (r 0.5-0.6 mm) with random velocities in a 30 mm cube,
              the decomposition-invariance and restart tests.
 bed30_6k.csv 6000 spheres filling the bottom 30% of a 40 x 40 x 100 mm box, for the
              load-balance test.
+stack_600.csv  a simple cubic stack of 10 x 10 x 6 spheres (r 1 mm) standing on the floor
+             of a 20 x 20 mm periodic column, for the buoyancy and cavitation tests.
+lattice_4k.csv 16^3 spheres (r 0.5 mm) on a simple cubic lattice 1% apart (porosity 0.49,
+             no contacts) with small random velocities, for the coupling-stability test.
+one_sphere.csv a 0.5 mm sphere near the top of a 20 x 20 x 100 mm column (settling).
 """
 import math
 import os
@@ -64,6 +69,15 @@ def main():
     write("gas_2k.csv", gas, vel)
     bed = place(6000, (0, 0, 0), (0.04, 0.04, 0.03), 0.5e-3, 0.6e-3, rng)
     write("bed30_6k.csv", bed)
+    r = 1e-3
+    stack = [([(i + 0.5) * 2 * r, (j + 0.5) * 2 * r, r * 0.9995 + k * 2 * r * 0.9995], r)
+             for k in range(6) for j in range(10) for i in range(10)]
+    write("stack_600.csv", stack)
+    r, a = 0.5e-3, 1.01e-3
+    lattice = [([(i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * a], r)
+               for k in range(16) for j in range(16) for i in range(16)]
+    write("lattice_4k.csv", lattice, [[rng.gauss(0.0, 0.01) for _ in range(3)] for _ in lattice])
+    write("one_sphere.csv", [([0.01, 0.01, 0.09], 0.25e-3)], [[0.0, 0.0, 0.0]])
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 // compare_states A.h5 B.h5: exit 0 if both checkpoints hold the same particles (by global
 // id) with bit-identical positions, velocities, spins, forces and torques, and the same
-// contact history; otherwise print the first differences and exit 1.
+// contact history (and pore pressure); otherwise print the first differences and exit 1.
 #include <mpi.h>
 
 #include <algorithm>
@@ -77,6 +77,9 @@ int main(int argc, char** argv) {
       if (!same_bits(a.p.omega[i], b.p.omega[j])) report("angular velocity", gid);
       if (!same_bits(a.p.f[i], b.p.f[j])) report("force", gid);
       if (!same_bits(a.p.torque[i], b.p.torque[j])) report("torque", gid);
+      if (!same_bits(a.p.fluid_force[i], b.p.fluid_force[j])) report("held fluid force", gid);
+      if (std::memcmp(&a.p.fluid_drag[i], &b.p.fluid_drag[j], sizeof(double)) != 0)
+        report("drag coefficient", gid);
     }
   }
   if (a.pairs.keys != b.pairs.keys || a.pairs.values != b.pairs.values) {
@@ -86,6 +89,18 @@ int main(int argc, char** argv) {
   if (a.surfaces.keys != b.surfaces.keys || a.surfaces.values != b.surfaces.values) {
     std::printf("differs: surface contact history (%zu vs %zu records)\n", a.surfaces.size(),
                 b.surfaces.size());
+    ++differences;
+  }
+  // Pore pressure, when the runs had one.
+  kerf::GridBlock pa, pb;
+  pa.name = pb.name = "pressure";
+  const kerf::Comm self(MPI_COMM_SELF);
+  const bool has_a = kerf::read_grid_block(self, argv[1], pa),
+             has_b = kerf::read_grid_block(self, argv[2], pb);
+  if (has_a != has_b ||
+      (has_a && (pa.dims != pb.dims ||
+                 std::memcmp(pa.values.data(), pb.values.data(), pa.values.size() * sizeof(double)) != 0))) {
+    std::printf("differs: pore pressure grid\n");
     ++differences;
   }
   if (differences == 0)

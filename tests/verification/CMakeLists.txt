@@ -21,3 +21,64 @@ set_target_properties(test_coupling PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_
 foreach(np 1 2)
   kerf_mpi_test(coupling_np${np} NP ${np} COMMAND $<TARGET_FILE:test_coupling> LABEL verification TIMEOUT 300)
 endforeach()
+
+# Coupled runs of the kerf program against analytical results (decks in coupled/,
+# checks in tests/support/coupled_check.py; doc/verification.md "Pore water").
+set(SUPPORT ${PROJECT_SOURCE_DIR}/tests/support)
+set(COUPLED ${CMAKE_CURRENT_SOURCE_DIR}/coupled)
+set(CWORK ${CMAKE_BINARY_DIR}/tests/coupled_runs)
+set(COMPARE $<TARGET_FILE:compare_states>)
+if(DEFINED ENV{KERF_PYTHON})
+  set(KERF_PY $ENV{KERF_PYTHON})
+else()
+  set(KERF_PY /usr/bin/python3)
+endif()
+set(CHECK ${KERF_PY} ${SUPPORT}/coupled_check.py)
+
+# name, ranks, deck, extra kerf arguments: a run that later checks read (a fixture).
+function(kerf_coupled_run name np deck)
+  add_test(NAME ${name}
+    COMMAND ${SUPPORT}/run_compare.sh ${np} ${CWORK}/${name} - $<TARGET_FILE:kerf> ${COMPARE} ${COUPLED}/${deck}
+            ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS "verification;mpi" FIXTURES_SETUP ${name} PROCESSORS 2
+    ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+endfunction()
+function(kerf_coupled_check name fixtures)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS verification FIXTURES_REQUIRED "${fixtures}" TIMEOUT 60)
+endfunction()
+
+# Buoyancy: a stack at rest loses rho_w g V of its weight on the floor (1%).
+kerf_coupled_run(coupled_buoyancy_np2 2 buoyancy.yaml)
+kerf_coupled_check(coupled_buoyancy_floor_force coupled_buoyancy_np2
+  ${CHECK} buoyancy ${CWORK}/coupled_buoyancy_np2 2650 1000)
+# Settling: a lone grain reaches the Di Felice terminal velocity (2%).
+kerf_coupled_run(coupled_settling_np1 1 settling.yaml)
+kerf_coupled_check(coupled_settling_terminal_velocity coupled_settling_np1
+  ${CHECK} settling ${CWORK}/coupled_settling_np1 0.5e-3 2650)
+# Cavitation: a plate pulled up clamps the water under it at p_v, at 0 and 100 m.
+kerf_coupled_run(coupled_piston_0m_np2 2 piston.yaml --set fluid.water_depth=0)
+kerf_coupled_run(coupled_piston_100m_np2 2 piston.yaml --set fluid.water_depth=100)
+kerf_coupled_check(coupled_piston_force_scales_with_p0_minus_pv "coupled_piston_0m_np2;coupled_piston_100m_np2"
+  ${CHECK} piston ${CWORK}/coupled_piston_0m_np2 ${CWORK}/coupled_piston_100m_np2 4e-4 2340)
+# Ranks: the pore pressure after 10 coupling steps agrees on 1, 2 and 4 ranks (1e-8).
+foreach(np 1 2 4)
+  kerf_coupled_run(coupled_ranks_np${np} ${np} ranks.yaml --set output.vtk_interval=50)
+endforeach()
+foreach(np 2 4)
+  kerf_coupled_check(coupled_ranks_1_vs_${np} "coupled_ranks_np1;coupled_ranks_np${np}"
+    ${CHECK} ranks ${CWORK}/coupled_ranks_np1 ${CWORK}/coupled_ranks_np${np})
+endforeach()
+# Restart on the same rank count continues bit-exactly: particles, held fluid forces,
+# pore pressure, series.csv and the .pvd files (fluid cells included).
+add_test(NAME coupled_restart_np2
+  COMMAND ${SUPPORT}/restart_check.sh 2 ${CWORK}/coupled_ranks_np2 ${CWORK}/coupled_restart_np2 50
+          $<TARGET_FILE:kerf> ${COMPARE} ${COUPLED}/ranks.yaml --set output.vtk_interval=50)
+set_tests_properties(coupled_restart_np2 PROPERTIES LABELS "verification;mpi" FIXTURES_REQUIRED coupled_ranks_np2
+  PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+# Coupling stability: stable at the limit, refused past it, unstable when forced past it.
+add_test(NAME coupling_stability_limit_both_sides
+  COMMAND ${SUPPORT}/coupling_limit_check.sh $<TARGET_FILE:kerf> ${COUPLED}/stability.yaml ${CWORK}/limit
+          ${KERF_PY} ${SUPPORT}/coupled_check.py)
+set_tests_properties(coupling_stability_limit_both_sides PROPERTIES LABELS "verification;mpi" PROCESSORS 2
+  ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)

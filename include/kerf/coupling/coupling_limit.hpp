@@ -39,7 +39,8 @@ struct CouplingMode {
 
 /// Largest spectral radius over the resolved wavenumbers of an interval of n_steps steps.
 inline double coupling_amplification(const CouplingMode& m, double dt, long n_steps) {
-  const double n = std::clamp(m.porosity, 1e-6, 1.0);
+  if (m.porosity >= 1.0) return 0.0;  // no skeleton: nothing to hold a force against
+  const double n = std::max(m.porosity, 1e-6);
   const double rho = m.rho_solid * std::max(1.0 - n, 1e-6);
   const double t = dt * static_cast<double>(n_steps);
   const double a = 1.0 - m.exchange * dt / rho;

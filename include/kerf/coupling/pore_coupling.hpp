@@ -49,6 +49,9 @@ struct CouplingSpec {
   double vapour_pressure = 2.34e3;  ///< [Pa absolute]
   double grain_density = 2650.0;    ///< rho_s for the stability estimate [kg/m^3]
   double tool_permeability = 1.0e-20;
+  /// No grain is faster [m/s] (the speed guard stops far slower ones); sets the flux
+  /// quantum of the deposit, so it must not depend on the state (restarts).
+  double velocity_scale = 1000.0;
 };
 
 /// A tool as the coupling sees it, at its current pose.

@@ -46,7 +46,8 @@ void write_checkpoint(const Comm& comm, const std::filesystem::path& file, Check
                       const HistoryRecords& surface_history, std::span<const GridBlock> grids = {});
 
 /// Collective. Fills block.values for block.lo / block.n from /grid/<block.name>; false if
-/// the checkpoint has no such field; throws if its dims differ from block.dims.
+/// the checkpoint has no such field; throws if its dims differ from block.dims. With
+/// block.dims all zero it reads the whole stored field (and sets dims, lo and n).
 bool read_grid_block(const Comm& comm, const std::filesystem::path& file, GridBlock& block);
 
 /// Collective. Each rank reads an equal contiguous share of the particles into its owned

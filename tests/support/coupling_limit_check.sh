@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# coupling_limit_check.sh KERF DECK OUT PYTHON CHECK: both sides of the coupling stability
+# limit. A first run reports the limit L (run.json); at L steps per pressure solve the
+# disturbance must decay, past it the deck is refused (exit 2) unless forced, and forced
+# at 4 L it must grow (or be stopped by a guard, exit 3).
+set -euo pipefail
+kerf=$1 deck=$2 out=$3 py=$4 check=$5
+rm -rf "$out" && mkdir -p "$out"
+mpirun --oversubscribe -np 1 "$kerf" run "$deck" --out "$out/probe" -q --set time.steps=10 > /dev/null
+limit=$("$py" -c "import json,sys; print(json.load(open(sys.argv[1]))['model']['fluid']['coupling_interval_limit'])" "$out/probe/run.json")
+echo "coupling stability limit: $limit steps"
+[ "$limit" -ge 2 ] && [ "$limit" -lt 1000 ] || { echo "FAIL: limit $limit out of the range this scene needs"; exit 1; }
+mpirun --oversubscribe -np 2 "$kerf" run "$deck" --out "$out/at_limit" -q --set fluid.coupling_interval="$limit" > /dev/null
+"$py" "$check" decays "$out/at_limit"
+set +e
+mpirun --oversubscribe -np 2 "$kerf" run "$deck" --out "$out/refused" -q --set fluid.coupling_interval=$((limit + 1)) \
+  > "$out/refused.log" 2>&1
+code=$?
+set -e
+[ "$code" -eq 2 ] && grep -q "fluid.coupling_interval" "$out/refused.log" && [ ! -e "$out/refused" ] ||
+  { echo "FAIL: interval $((limit + 1)) not refused before any output (exit $code)"; cat "$out/refused.log"; exit 1; }
+echo "ok:   interval $((limit + 1)) refused: $(grep -o 'exceeds the coupling stability limit[^:]*' "$out/refused.log")"
+set +e
+mpirun --oversubscribe -np 2 "$kerf" run "$deck" --out "$out/forced" -q --set fluid.coupling_interval=$((4 * limit)) \
+  --set fluid.allow_unstable_coupling=true > "$out/forced.log" 2>&1
+code=$?
+set -e
+if [ "$code" -eq 3 ]; then
+  echo "ok:   forced at $((4 * limit)) steps the run went unstable and was stopped: $(grep -o 'run stopped.*' "$out/forced.log" | cut -c1-160)"
+elif [ "$code" -eq 0 ]; then
+  "$py" "$check" grows "$out/forced"
+else
+  echo "FAIL: forced run exited $code"; cat "$out/forced.log"; exit 1
+fi
