@@ -78,9 +78,14 @@ void initial_particles(const Deck& deck, Simulation& sim, const std::filesystem:
     load_particles_from_file(deck, sim);
     return;
   }
-  const std::string settings =
-      yaml_text(deck.resolved()["particles"]) + "\n" + yaml_text(deck.resolved()["materials"]) + "\n" +
-      yaml_text(deck.resolved()["walls"]) + "\n" + yaml_text(deck.resolved()["domain"]);
+  // A submerged bed settles under its buoyant weight (drained): a bed settled dry
+  // would relax at the start of a wet run.
+  const DeckView fluid = deck.root().sub("fluid");
+  const bool submerged = fluid.str("mode") != "off";
+  std::string settings = yaml_text(deck.resolved()["particles"]) + "\n" +
+                         yaml_text(deck.resolved()["materials"]) + "\n" +
+                         yaml_text(deck.resolved()["walls"]) + "\n" + yaml_text(deck.resolved()["domain"]);
+  if (submerged) settings += "\nsettled under water of density " + std::to_string(fluid.real("density"));
   const auto bed = out / "bed.h5";
   if (part.sub("generate").flag("reuse") && bed_settings(bed) == settings) {
     log::info("particles: reusing the bed in " + bed.string());
@@ -99,7 +104,12 @@ void initial_particles(const Deck& deck, Simulation& sim, const std::filesystem:
     derive_particle_masses(sim);
     return;
   }
+  if (submerged) {
+    sim.fluid.mode = FluidMode::Drained;
+    sim.fluid.water_density = fluid.real("density");
+  }
   prepare_bed(deck, sim);
+  sim.fluid.mode = FluidMode::Off;  // configure_fluid() decides for the run itself
   if (sim.comm.root()) std::filesystem::create_directories(out);
   sim.comm.barrier();
   save_bed(sim, bed, settings);

@@ -19,6 +19,14 @@ double seconds_since(Clock::time_point t0) {
 
 double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
 
+/// Round to the nearest whole number, for |x| < 2^51: adding 1.5 * 2^52 leaves no
+/// fractional bits (cheaper than nearbyint, a library call on baseline x86-64; strict
+/// IEEE arithmetic, which the build keeps, forbids folding the pair away).
+double whole(double x) {
+  constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52
+  return (x + kShift) - kShift;
+}
+
 double smoothstep(double t) {
   t = std::clamp(t, 0.0, 1.0);
   return t * t * (3.0 - 2.0 * t);
@@ -122,7 +130,8 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
                                g.cells[static_cast<std::size_t>(d)], g.periodic[static_cast<std::size_t>(d)]);
     }
     const double vp = sphere_volume(p.radius[i]);
-    const Vec3 flux = vp * p.v[i];
+    const double units[4] = {vp / q_volume, vp * p.v[i][0] / q_flux, vp * p.v[i][1] / q_flux,
+                             vp * p.v[i][2] / q_flux};
     for (int c = 0; c < span[2].count; ++c)
       for (int b = 0; b < span[1].count; ++b) {
         const double wzy = span[2].w[c] * span[1].w[b];
@@ -130,10 +139,10 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
           const double wt = wzy * span[0].w[a];
           const std::size_t at =
               w.index(span[0].first + a - w.lo[0], span[1].first + b - w.lo[1], span[2].first + c - w.lo[2]);
-          dep[at] += std::nearbyint(wt * vp / q_volume);
-          dep[nw + at] += std::nearbyint(wt * flux[0] / q_flux);
-          dep[2 * nw + at] += std::nearbyint(wt * flux[1] / q_flux);
-          dep[3 * nw + at] += std::nearbyint(wt * flux[2] / q_flux);
+          dep[at] += whole(wt * units[0]);
+          dep[nw + at] += whole(wt * units[1]);
+          dep[2 * nw + at] += whole(wt * units[2]);
+          dep[3 * nw + at] += whole(wt * units[3]);
         }
       }
   }

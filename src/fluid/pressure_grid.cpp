@@ -84,12 +84,31 @@ PressureGrid::PressureGrid(MPI_Comm comm, const FluidGridSpec& spec) : spec_(spe
   check(DMCreateMatrix(da_, &a_), "DMCreateMatrix");
   check(KSPCreate(comm, &ksp_), "KSPCreate");
   check(KSPSetOptionsPrefix(ksp_, "fluid_"), "KSPSetOptionsPrefix");
-  // The operator is symmetric positive definite: CG with a multigrid preconditioner is
-  // the default; the options database may override both.
+  // The operator is symmetric positive definite: CG. Up to 2e5 cells block Jacobi with
+  // incomplete factorisation is the fastest (measured on the sand_blade grid: 0.26 s against
+  // 0.34 s for GAMG per 100 solves); larger grids need multigrid. GAMG rebuilds its
+  // interpolation with every new matrix, so that a restart, which starts without the
+  // interpolation of earlier steps, continues with the same bits. The options database
+  // (-fluid_ksp_type, -fluid_pc_type, ...) overrides all of it.
   check(KSPSetType(ksp_, KSPCG), "KSPSetType");
   PC pc = nullptr;
   check(KSPGetPC(ksp_, &pc), "KSPGetPC");
-  check(PCSetType(pc, PCGAMG), "PCSetType");
+  const double total_cells = static_cast<double>(c[0]) * c[1] * c[2];
+  if (total_cells <= 2.0e5) {
+    check(PCSetType(pc, PCBJACOBI), "PCSetType");
+    // Incomplete Cholesky per block, shifted to stay positive definite at permeability
+    // contrasts of 1e8 (plain ILU(0) meets a zero pivot there), unless told otherwise.
+    PetscBool given = PETSC_FALSE;
+    check(PetscOptionsHasName(nullptr, "fluid_", "-sub_pc_type", &given), "PetscOptionsHasName");
+    if (!given) {
+      check(PetscOptionsSetValue(nullptr, "-fluid_sub_pc_type", "icc"), "PetscOptionsSetValue");
+      check(PetscOptionsSetValue(nullptr, "-fluid_sub_pc_factor_shift_type", "positive_definite"),
+            "PetscOptionsSetValue");
+    }
+  } else {
+    check(PCSetType(pc, PCGAMG), "PCSetType");
+    check(PCGAMGSetReuseInterpolation(pc, PETSC_FALSE), "PCGAMGSetReuseInterpolation");
+  }
   check(KSPSetTolerances(ksp_, 1e-12, 1e-50, PETSC_DEFAULT, 10000), "KSPSetTolerances");
   // The previous pressure is a good first guess for the next.
   check(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE), "KSPSetInitialGuessNonzero");
@@ -102,7 +121,7 @@ PressureGrid::~PressureGrid() {
     VecDestroy(&t.values);
   }
   SNESDestroy(&snes_);
-  for (::Vec* v : {&lower_, &upper_, &residual_, &rhs_}) VecDestroy(v);
+  for (::Vec* v : {&lower_, &upper_, &residual_, &rhs_, &trial_}) VecDestroy(v);
   KSPDestroy(&ksp_);
   MatDestroy(&a_);
   for (::Vec& v : fields_) VecDestroy(&v);
@@ -347,8 +366,27 @@ double PressureGrid::cavitated_volume() const {
 
 int PressureGrid::step(double dt) {
   const bool new_matrix = assemble(dt);
-  if (bounded_) return solve_bounded();
   if (new_matrix) check(KSPSetOperators(ksp_, a_, a_), "KSPSetOperators");
+  // The linear solve first: where it already keeps every cell above the vapour pressure
+  // it is the bound-constrained solution too, and costs one Krylov solve instead of an
+  // active-set Newton iteration.
+  ::Vec pressure = vec(FluidField::Pressure);
+  if (bounded_) {
+    if (trial_ == nullptr) check(DMCreateGlobalVector(da_, &trial_), "DMCreateGlobalVector");
+    check(VecCopy(pressure, trial_), "VecCopy");
+  }
+  const int its = solve_linear(bounded_ ? trial_ : pressure);
+  if (!bounded_) return its;
+  PetscReal lowest = 0.0;
+  check(VecMin(trial_, nullptr, &lowest), "VecMin");
+  if (lowest >= vapour_pressure_) {
+    check(VecCopy(trial_, pressure), "VecCopy");
+    return its;
+  }
+  return its + solve_bounded();
+}
+
+int PressureGrid::solve_linear(::Vec p) {
   PetscBool user_atol = PETSC_FALSE;
   check(PetscOptionsHasName(nullptr, "fluid_", "-ksp_atol", &user_atol), "PetscOptionsHasName");
   if (!user_atol) {
@@ -357,7 +395,7 @@ int PressureGrid::step(double dt) {
     check(KSPGetTolerances(ksp_, &rtol, &atol, &dtol, &maxit), "KSPGetTolerances");
     check(KSPSetTolerances(ksp_, rtol, absolute_tolerance(), dtol, maxit), "KSPSetTolerances");
   }
-  check(KSPSolve(ksp_, rhs_, vec(FluidField::Pressure)), "KSPSolve");
+  check(KSPSolve(ksp_, rhs_, p), "KSPSolve");
   KSPConvergedReason reason;
   check(KSPGetConvergedReason(ksp_, &reason), "KSPGetConvergedReason");
   if (reason < 0)

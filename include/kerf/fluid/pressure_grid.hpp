@@ -163,6 +163,7 @@ class PressureGrid {
   /// Right-hand side every step; the matrix only when it changed (returns true then).
   bool assemble(double dt);
   int solve_bounded();
+  int solve_linear(::Vec p);
   double absolute_tolerance();
   struct Transfer {
     CellWindow window{};
@@ -185,7 +186,7 @@ class PressureGrid {
   bool bounded_ = false;
   double vapour_pressure_ = 0.0;
   SNES snes_ = nullptr;
-  ::Vec lower_ = nullptr, upper_ = nullptr, residual_ = nullptr;
+  ::Vec lower_ = nullptr, upper_ = nullptr, residual_ = nullptr, trial_ = nullptr;
   // Window transfers, each rebuilt when its window changes.
   std::array<Transfer, 2> transfers_{};
 };
