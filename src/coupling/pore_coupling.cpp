@@ -126,8 +126,8 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
     KernelSpan1D span[3];
     for (int d = 0; d < 3; ++d) {
       const double u = (p.x[i][d] - g.lo[d]) / g.spacing[d];
-      span[d] = kernel_span_1d(u, spec_.kernel_half_width / g.spacing[d],
-                               g.cells[static_cast<std::size_t>(d)], g.periodic[static_cast<std::size_t>(d)]);
+      kernel_span_1d(u, spec_.kernel_half_width / g.spacing[d], g.cells[static_cast<std::size_t>(d)],
+                     g.periodic[static_cast<std::size_t>(d)], span[d]);
     }
     const double vp = sphere_volume(p.radius[i]);
     const double units[4] = {vp / q_volume, vp * p.v[i][0] / q_flux, vp * p.v[i][1] / q_flux,
@@ -203,12 +203,19 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
 
   double densest = 1.0;
   skeleton_porosity_sum_ = skeleton_cells_ = 0.0;
+  skeleton_centres_max_ = Vec3::Constant(-1e300);
+  skeleton_centres_min_ = Vec3::Constant(1e300);
   for (std::size_t a = 0; a < own.size(); ++a) {
     if (tool_of[a] >= 0 || vs[a] / volume < s) continue;
     const double n = porosity(a);
     skeleton_porosity_sum_ += n;
     skeleton_cells_ += 1.0;
     densest = std::min(densest, n);
+    const int k = own.lo[2] + static_cast<int>(a / (static_cast<std::size_t>(own.n[0]) * own.n[1]));
+    const int j = own.lo[1] + static_cast<int>((a / static_cast<std::size_t>(own.n[0])) % own.n[1]);
+    const int i = own.lo[0] + static_cast<int>(a % static_cast<std::size_t>(own.n[0]));
+    skeleton_centres_max_ = skeleton_centres_max_.cwiseMax(grid_->centre(i, j, k));
+    skeleton_centres_min_ = skeleton_centres_min_.cwiseMin(grid_->centre(i, j, k));
   }
   stats_.densest_porosity = densest;
   stats_.seconds_coarse_grain += seconds_since(t0);
@@ -236,6 +243,20 @@ CouplingMode PoreCoupling::densest_mode() const {
   m.exchange =
       n < 1.0 ? drag_coefficient(spec_.closure, in) * (1.0 - n) / in.volume : 0.0;  // n = 1: no skeleton
   return m;
+}
+
+double PoreCoupling::skeleton_top(const Vec3& up) const {
+  // The centre of the farthest skeleton cell along `up`: the bed surface to half a cell,
+  // blind to a stray grain above it.
+  double top = -1e300;
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 x((c & 1) ? skeleton_centres_max_[0] : skeleton_centres_min_[0],
+                 (c & 2) ? skeleton_centres_max_[1] : skeleton_centres_min_[1],
+                 (c & 4) ? skeleton_centres_max_[2] : skeleton_centres_min_[2]);
+    if (skeleton_cells_ > 0.0) top = std::max(top, x.dot(up));
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &top, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  return top;
 }
 
 double PoreCoupling::mean_skeleton_porosity() const {
@@ -320,13 +341,18 @@ void PoreCoupling::interpolate(ParticleStore& p) {
   const CellWindow w = particle_window(p);
   grid_->gather(kInterpolated, w, window_values_);
   const std::size_t nw = w.size();
+  // Cell-major, so that a cell's fields share a cache line in the loop below.
+  cell_major_.resize(window_values_.size());
+  for (std::size_t f = 0; f < kNumInterpolated; ++f)
+    for (std::size_t at = 0; at < nw; ++at)
+      cell_major_[at * kNumInterpolated + f] = window_values_[f * nw + at];
   const FluidGridSpec& g = spec_.grid;
   double cell[kNumInterpolated];
   for (std::size_t i = 0; i < p.n_owned(); ++i) {
     KernelSpan1D span[3];
     for (int d = 0; d < 3; ++d)
-      span[d] = kernel_span_1d((p.x[i][d] - g.lo[d]) / g.spacing[d], spec_.kernel_half_width / g.spacing[d],
-                               g.cells[static_cast<std::size_t>(d)], g.periodic[static_cast<std::size_t>(d)]);
+      kernel_span_1d((p.x[i][d] - g.lo[d]) / g.spacing[d], spec_.kernel_half_width / g.spacing[d],
+                     g.cells[static_cast<std::size_t>(d)], g.periodic[static_cast<std::size_t>(d)], span[d]);
     std::fill(std::begin(cell), std::end(cell), 0.0);
     for (int c = 0; c < span[2].count; ++c)
       for (int b = 0; b < span[1].count; ++b)
@@ -334,7 +360,8 @@ void PoreCoupling::interpolate(ParticleStore& p) {
           const double wt = span[2].w[c] * span[1].w[b] * span[0].w[a];
           const std::size_t at =
               w.index(span[0].first + a - w.lo[0], span[1].first + b - w.lo[1], span[2].first + c - w.lo[2]);
-          for (std::size_t f = 0; f < kNumInterpolated; ++f) cell[f] += wt * window_values_[f * nw + at];
+          const double* v = &cell_major_[at * kNumInterpolated];
+          for (std::size_t f = 0; f < kNumInterpolated; ++f) cell[f] += wt * v[f];
         }
     const double n = std::clamp(cell[0], spec_.porosity_min, 1.0);
     const Vec3 force(cell[1], cell[2], cell[3]), q(cell[4], cell[5], cell[6]), wv(cell[7], cell[8], cell[9]);

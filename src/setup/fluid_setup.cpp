@@ -79,22 +79,19 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
   fl.water_density = rho_w;
   fl.ambient_top = f.real("atmospheric_pressure") + rho_w * g_head * f.real("water_depth");
 
-  // Particle sizes, bed top and the lowest tool point, over all ranks.
+  // Particle sizes over all ranks.
   const auto& p = sim.particles;
   const Vec3 up = up_direction(sim.gravity);
   // The mean diameter sets the default cell and kernel sizes: summed in whole
   // nanometres, so it is the same bits however the particles are spread over ranks
   // (a restart must rebuild exactly the same grid and kernel).
   std::int64_t diam_nm = 0;
-  double top = -1e300;
   for (std::size_t i = 0; i < p.n_owned(); ++i) {
     diam_nm += std::llround(2.0 * p.radius[i] * 1e9);
-    top = std::max(top, p.x[i].dot(up) + p.radius[i]);
   }
   const std::int64_t count = sim.comm.sum(static_cast<std::int64_t>(p.n_owned()));
   if (count == 0) throw InputError("fluid.mode", "pore water needs particles; the run has none");
   const double d_mean = static_cast<double>(sim.comm.sum(diam_nm)) * 1e-9 / static_cast<double>(count);
-  top = sim.comm.max(top);
   fl.mean_diameter = d_mean;
 
   // Grid over the domain: every axis split evenly into cells of at least cell_size.
@@ -178,8 +175,11 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
     fl.speed = std::max(fl.speed, t.velocity.norm());
     for (const Vec3& x : t.points) low = std::min(low, x.dot(up));
   }
-  fl.cut_depth =
-      f.real("cut_depth") > 0.0 ? f.real("cut_depth") : (tools.empty() ? 0.0 : std::max(0.0, top - low));
+  // The bed surface at cell resolution: stray grains above the bed do not count.
+  const double bed_top = coupling->skeleton_top(up);
+  fl.cut_depth = f.real("cut_depth") > 0.0
+                     ? f.real("cut_depth")
+                     : (tools.empty() || bed_top < -1e299 ? 0.0 : std::max(0.0, bed_top - low));
   const PoreRegime r = pore_regime(fl.permeability, mu, n_bed, spec.compressibility,
                                    spec.skeleton_compressibility, fl.speed, fl.cut_depth);
   fl.consolidation = r.consolidation;

@@ -93,6 +93,8 @@ class PoreCoupling {
   CouplingMode densest_mode() const;
   /// Mean porosity of the cells with a skeleton after coarse_grain() (collective; 0 if none).
   double mean_skeleton_porosity() const;
+  /// Highest point along `up` of the cells with a skeleton (collective; -1e300 if none).
+  double skeleton_top(const Vec3& up) const;
   const CouplingStats& stats() const { return stats_; }
 
  private:
@@ -107,8 +109,9 @@ class PoreCoupling {
   MPI_Comm comm_;
   std::unique_ptr<PressureGrid> grid_;
   CouplingStats stats_;
-  std::vector<double> window_values_;
+  std::vector<double> window_values_, cell_major_;
   double skeleton_porosity_sum_ = 0.0, skeleton_cells_ = 0.0;
+  Vec3 skeleton_centres_max_ = Vec3::Zero(), skeleton_centres_min_ = Vec3::Zero();
 };
 
 /// Each DEM step: f += fluid_force - fluid_drag v on the owned particles.

@@ -32,8 +32,9 @@ struct KernelSpan1D {
   double w[kMax] = {};
 };
 
-inline KernelSpan1D kernel_span_1d(double u, double b, int n, bool periodic) {
-  KernelSpan1D span;
+/// Fills `span` in place (the hot loops keep three spans per grain on the stack; a
+/// returned copy of the 144-byte struct stalled on store forwarding).
+inline void kernel_span_1d(double u, double b, int n, bool periodic, KernelSpan1D& span) {
   int lo = static_cast<int>(std::floor(u - b));
   int hi = static_cast<int>(std::floor(u + b));
   if (!periodic) {
@@ -43,11 +44,17 @@ inline KernelSpan1D kernel_span_1d(double u, double b, int n, bool periodic) {
   if (hi - lo + 1 > KernelSpan1D::kMax) hi = lo + KernelSpan1D::kMax - 1;
   span.first = lo;
   span.count = hi - lo + 1;
+  double left = (!periodic && lo == 0) ? 0.0 : biweight_cdf((lo - u) / b);
   for (int c = lo; c <= hi; ++c) {
-    const double left = (!periodic && c == 0) ? 0.0 : biweight_cdf((c - u) / b);
     const double right = (!periodic && c == n - 1) ? 1.0 : biweight_cdf((c + 1 - u) / b);
     span.w[c - lo] = right - left;
+    left = right;
   }
+}
+
+inline KernelSpan1D kernel_span_1d(double u, double b, int n, bool periodic) {
+  KernelSpan1D span;
+  kernel_span_1d(u, b, n, periodic, span);
   return span;
 }
 
