@@ -254,26 +254,24 @@ void print_tool_means(const Simulation& sim, const RunOutput& output) {
   const double half = 0.5 * (rows.front()[0] + rows.back()[0]);
   std::size_t from = 0;
   while (from + 1 < rows.size() && rows[from][0] <= half) ++from;
-  for (const auto& surf : sim.surfaces) {
-    if (!surf->is_tool()) continue;
-    double mean[3] = {0, 0, 0};
+  auto mean_of = [&](const std::string& prefix) {
+    Vec3 mean = Vec3::Zero();
     for (int d = 0; d < 3; ++d) {
-      const std::string name = surf->name() + "_f" + "xyz"[d];
+      const std::string name = prefix + "xyz"[d];
       const auto col = static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
       for (std::size_t r = from; r < rows.size(); ++r) mean[d] += rows[r][col];
       mean[d] /= static_cast<double>(rows.size() - from);
     }
+    return mean;
+  };
+  for (const auto& surf : sim.surfaces) {
+    if (!surf->is_tool()) continue;
+    const Vec3 mean = mean_of(surf->name() + "_f");
     std::printf("mean force on %s (steps %lld-%lld): Fx %.5g N, Fy %.5g N, Fz %.5g N\n", surf->name().c_str(),
                 static_cast<long long>(rows[from - 1][0]) + 1, static_cast<long long>(rows.back()[0]),
                 mean[0], mean[1], mean[2]);
     if (sim.fluid.mode != FluidMode::Darcy) continue;
-    double water[3] = {0, 0, 0};
-    for (int d = 0; d < 3; ++d) {
-      const std::string name = surf->name() + "_water_f" + "xyz"[d];
-      const auto col = static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
-      for (std::size_t r = from; r < rows.size(); ++r) water[d] += rows[r][col];
-      water[d] /= static_cast<double>(rows.size() - from);
-    }
+    const Vec3 water = mean_of(surf->name() + "_water_f");
     std::printf("  of which pore water: Fx %.5g N, Fy %.5g N, Fz %.5g N\n", water[0], water[1], water[2]);
   }
 }

@@ -137,6 +137,14 @@ PressureGrid::~PressureGrid() {
   return v;
 }
 
+double PressureGrid::face_pressure(const FluidFaceBC& bc, PetscInt i, PetscInt j, PetscInt k, int axis,
+                                   PetscInt side) const {
+  if (bc.kind == FluidFaceBC::Kind::Pressure) return bc.value;
+  Vec3 face = centre(static_cast<int>(i), static_cast<int>(j), static_cast<int>(k));
+  face[axis] += 0.5 * static_cast<double>(side) * spec_.spacing[axis];
+  return spec_.hydrostatic.pressure_at(face, spec_.gravity, spec_.water_density);
+}
+
 Vec3 PressureGrid::centre(int i, int j, int k) const {
   const Vec3& h = spec_.spacing;
   return spec_.lo + Vec3((i + 0.5) * h[0], (j + 0.5) * h[1], (k + 0.5) * h[2]);
@@ -234,11 +242,7 @@ bool PressureGrid::assemble(double dt) {
         if (!spec_.periodic[du] && (nb < 0 || nb >= cells[du])) {
           const FluidFaceBC& bc = spec_.faces[static_cast<std::size_t>(2 * d + side)];
           if (bc.kind == FluidFaceBC::Kind::Pressure || bc.kind == FluidFaceBC::Kind::Ambient) {
-            Vec3 face = centre(static_cast<int>(i), static_cast<int>(j), static_cast<int>(k));
-            face[d] += 0.5 * static_cast<double>(step) * h[d];
-            const double p_face = bc.kind == FluidFaceBC::Kind::Pressure
-                                      ? bc.value
-                                      : spec_.hydrostatic.pressure_at(face, g, rho_g);
+            const double p_face = face_pressure(bc, i, j, k, d, step);
             const double t = 2.0 * area * kap(i, j, k) / (mu * h[d]);
             diag += t;
             b += t * (p_face - rho_g * g[d] * 0.5 * static_cast<double>(step) * h[d]);
@@ -431,11 +435,7 @@ void PressureGrid::compute_gradients() {
         if (!spec_.periodic[du] && (nb < 0 || nb >= spec_.cells[du])) {
           const FluidFaceBC& bc = spec_.faces[static_cast<std::size_t>(2 * d + side)];
           if (bc.kind == FluidFaceBC::Kind::Pressure || bc.kind == FluidFaceBC::Kind::Ambient) {
-            Vec3 face = centre(static_cast<int>(i), static_cast<int>(j), static_cast<int>(k));
-            face[d] += 0.5 * static_cast<double>(step) * h[d];
-            const double p_face = bc.kind == FluidFaceBC::Kind::Pressure
-                                      ? bc.value
-                                      : spec_.hydrostatic.pressure_at(face, g, rho);
+            const double p_face = face_pressure(bc, i, j, k, d, step);
             face_grad = static_cast<double>(step) * (p_face - pc) / (0.5 * h[d]);
           } else if (bc.kind == FluidFaceBC::Kind::Inflow && kc > 0.0) {
             // value flows in: the flux along +d is +value on the low face, -value on the high.

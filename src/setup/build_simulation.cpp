@@ -11,17 +11,13 @@
 #include "kerf/geometry/surface.hpp"
 #include "kerf/io/checkpoint.hpp"
 #include "kerf/setup/particle_input.hpp"
+#include "number_text.hpp"
 
 namespace kerf {
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v) { return number_text(v, 6); }
 
 int material_id(const Simulation& sim, const DeckView& view, const std::string& key) {
   const std::string name = view.str(key);

@@ -11,17 +11,13 @@
 #include "kerf/core/log.hpp"
 #include "kerf/fluid/regime.hpp"
 #include "kerf/io/checkpoint.hpp"
+#include "number_text.hpp"
 
 namespace kerf {
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v) { return number_text(v, 4); }
 
 FluidFaceBC face_condition(const std::string& kind, double inflow) {
   if (kind == "ambient") return {FluidFaceBC::Kind::Ambient, 0.0};

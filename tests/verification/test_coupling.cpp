@@ -4,7 +4,6 @@
 // are dealt out over the ranks and the grid is decomposed by PETSc on its own.
 #include <gtest/gtest.h>
 #include <mpi.h>
-#include <petscsys.h>
 
 #include <algorithm>
 #include <cmath>
@@ -318,11 +317,3 @@ TEST(Coupling, PackedColumnFollowsErgunAtHigherFlux) {
 
 }  // namespace
 }  // namespace kerf
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  PetscInitialize(&argc, &argv, nullptr, nullptr);
-  const int result = RUN_ALL_TESTS();
-  PetscFinalize();
-  return result;
-}

@@ -215,11 +215,3 @@ TEST(FluidGrid, DrainedFaceLimitsCavitationToTheFarPart) {
 
 }  // namespace
 }  // namespace kerf
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  PetscInitialize(&argc, &argv, nullptr, nullptr);
-  const int result = RUN_ALL_TESTS();
-  PetscFinalize();
-  return result;
-}

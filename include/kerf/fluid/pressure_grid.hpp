@@ -164,6 +164,10 @@ class PressureGrid {
   bool assemble(double dt);
   int solve_bounded();
   int solve_linear(::Vec p);
+  /// Pressure on the boundary face of cell (i, j, k) on `axis`, side -1 or +1, of a
+  /// Pressure or Ambient face.
+  double face_pressure(const FluidFaceBC& bc, PetscInt i, PetscInt j, PetscInt k, int axis,
+                       PetscInt side) const;
   double absolute_tolerance();
   struct Transfer {
     CellWindow window{};
