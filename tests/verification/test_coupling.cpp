@@ -227,6 +227,11 @@ TEST(Coupling, RigidTranslationMakesNoPressure) {
   const double compression = 0.001 / (n_mean * spec.compressibility);
   EXPECT_GT(porosity_change, 0.02);  // the cells did see the packing move through
   EXPECT_LT(max_excess, 0.01 * compression) << "0.1% compression would give " << compression << " Pa";
+  if (rank() == 0)
+    std::printf(
+        "rigid translation: max |p - p0| %.3g Pa against %.3g Pa for a 0.1%% compression, porosity change "
+        "%.3f\n",
+        max_excess, compression, porosity_change);
 }
 
 struct ColumnResult {
