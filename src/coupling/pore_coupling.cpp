@@ -33,10 +33,12 @@ double smoothstep(double t) {
 }
 
 // Fields moved to the particles' ranks for interpolation, in this order.
-constexpr FluidField kInterpolated[] = {FluidField::Porosity, FluidField::ForceX,    FluidField::ForceY,
-                                        FluidField::ForceZ,   FluidField::FluxX,     FluidField::FluxY,
-                                        FluidField::FluxZ,    FluidField::VelocityX, FluidField::VelocityY,
-                                        FluidField::VelocityZ};
+// Fields moved to the particles' ranks for interpolation, in this order; the Darcy
+// closure needs no flux (its drag does not depend on the relative speed).
+constexpr FluidField kInterpolated[] = {FluidField::Porosity,  FluidField::ForceX,    FluidField::ForceY,
+                                        FluidField::ForceZ,    FluidField::VelocityX, FluidField::VelocityY,
+                                        FluidField::VelocityZ, FluidField::FluxX,     FluidField::FluxY,
+                                        FluidField::FluxZ};
 constexpr std::size_t kNumInterpolated = std::size(kInterpolated);
 constexpr FluidField kDeposited[] = {FluidField::SolidVolume, FluidField::SolidFluxX, FluidField::SolidFluxY,
                                      FluidField::SolidFluxZ};
@@ -122,12 +124,14 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
   // rank count deposit identically.
   const double volume = g.cell_volume();
   const double q_volume = std::ldexp(volume, -50), q_flux = std::ldexp(volume * spec_.velocity_scale, -50);
+  spans_.clear();  // kept for interpolate(): the grains do not move in between
   for (std::size_t i = 0; i < p.n_owned(); ++i) {
     KernelSpan1D span[3];
     for (int d = 0; d < 3; ++d) {
       const double u = (p.x[i][d] - g.lo[d]) / g.spacing[d];
       kernel_span_1d(u, spec_.kernel_half_width / g.spacing[d], g.cells[static_cast<std::size_t>(d)],
                      g.periodic[static_cast<std::size_t>(d)], span[d]);
+      spans_.store(span[d]);
     }
     const double vp = sphere_volume(p.radius[i]);
     const double units[4] = {vp / q_volume, vp * p.v[i][0] / q_flux, vp * p.v[i][1] / q_flux,
@@ -339,20 +343,26 @@ void PoreCoupling::interpolate(ParticleStore& p) {
   const auto t0 = Clock::now();
   cell_forces();
   const CellWindow w = particle_window(p);
-  grid_->gather(kInterpolated, w, window_values_);
-  const std::size_t nw = w.size();
+  const std::span<const FluidField> fields(kInterpolated,
+                                           spec_.closure == DragClosure::Darcy ? 7 : kNumInterpolated);
+  grid_->gather(fields, w, window_values_);
+  const std::size_t nw = w.size(), nf = fields.size();
   // Cell-major, so that a cell's fields share a cache line in the loop below.
   cell_major_.resize(window_values_.size());
-  for (std::size_t f = 0; f < kNumInterpolated; ++f)
-    for (std::size_t at = 0; at < nw; ++at)
-      cell_major_[at * kNumInterpolated + f] = window_values_[f * nw + at];
+  for (std::size_t f = 0; f < nf; ++f)
+    for (std::size_t at = 0; at < nw; ++at) cell_major_[at * nf + f] = window_values_[f * nw + at];
   const FluidGridSpec& g = spec_.grid;
-  double cell[kNumInterpolated];
+  double cell[kNumInterpolated] = {};
+  const bool stored = spans_.count() == 3 * p.n_owned();
   for (std::size_t i = 0; i < p.n_owned(); ++i) {
     KernelSpan1D span[3];
     for (int d = 0; d < 3; ++d)
-      kernel_span_1d((p.x[i][d] - g.lo[d]) / g.spacing[d], spec_.kernel_half_width / g.spacing[d],
-                     g.cells[static_cast<std::size_t>(d)], g.periodic[static_cast<std::size_t>(d)], span[d]);
+      if (stored)
+        spans_.load(3 * i + static_cast<std::size_t>(d), span[d]);
+      else
+        kernel_span_1d((p.x[i][d] - g.lo[d]) / g.spacing[d], spec_.kernel_half_width / g.spacing[d],
+                       g.cells[static_cast<std::size_t>(d)], g.periodic[static_cast<std::size_t>(d)],
+                       span[d]);
     std::fill(std::begin(cell), std::end(cell), 0.0);
     for (int c = 0; c < span[2].count; ++c)
       for (int b = 0; b < span[1].count; ++b)
@@ -360,11 +370,11 @@ void PoreCoupling::interpolate(ParticleStore& p) {
           const double wt = span[2].w[c] * span[1].w[b] * span[0].w[a];
           const std::size_t at =
               w.index(span[0].first + a - w.lo[0], span[1].first + b - w.lo[1], span[2].first + c - w.lo[2]);
-          const double* v = &cell_major_[at * kNumInterpolated];
-          for (std::size_t f = 0; f < kNumInterpolated; ++f) cell[f] += wt * v[f];
+          const double* v = &cell_major_[at * nf];
+          for (std::size_t f = 0; f < nf; ++f) cell[f] += wt * v[f];
         }
     const double n = std::clamp(cell[0], spec_.porosity_min, 1.0);
-    const Vec3 force(cell[1], cell[2], cell[3]), q(cell[4], cell[5], cell[6]), wv(cell[7], cell[8], cell[9]);
+    const Vec3 force(cell[1], cell[2], cell[3]), wv(cell[4], cell[5], cell[6]), q(cell[7], cell[8], cell[9]);
     const double vp = sphere_volume(p.radius[i]);
     // The grain's own drag acts on its motion relative to the skeleton (held: c w; each
     // step: -c v); the water's flow through the skeleton is in the cell force.

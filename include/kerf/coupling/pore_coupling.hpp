@@ -30,6 +30,7 @@
 
 #include "kerf/coupling/coupling_limit.hpp"
 #include "kerf/coupling/drag_closure.hpp"
+#include "kerf/coupling/smoothing_kernel.hpp"
 #include "kerf/fluid/permeability.hpp"
 #include "kerf/fluid/pressure_grid.hpp"
 #include "kerf/particles/particle_store.hpp"
@@ -110,6 +111,34 @@ class PoreCoupling {
   std::unique_ptr<PressureGrid> grid_;
   CouplingStats stats_;
   std::vector<double> window_values_, cell_major_;
+  /// The kernel spans of coarse_grain(), three per owned grain, reused by interpolate().
+  class StoredSpans {
+   public:
+    void clear() {
+      head_.clear();
+      w_.clear();
+    }
+    void store(const KernelSpan1D& s) {
+      head_.push_back({s.first, s.count, w_.size()});
+      w_.insert(w_.end(), s.w, s.w + s.count);
+    }
+    void load(std::size_t k, KernelSpan1D& s) const {
+      const Head& h = head_[k];
+      s.first = h.first;
+      s.count = h.count;
+      std::copy_n(w_.begin() + static_cast<std::ptrdiff_t>(h.offset), h.count, s.w);
+    }
+    std::size_t count() const { return head_.size(); }
+
+   private:
+    struct Head {
+      int first, count;
+      std::size_t offset;
+    };
+    std::vector<Head> head_;
+    std::vector<double> w_;
+  };
+  StoredSpans spans_;
   double skeleton_porosity_sum_ = 0.0, skeleton_cells_ = 0.0;
   Vec3 skeleton_centres_max_ = Vec3::Zero(), skeleton_centres_min_ = Vec3::Zero();
 };
