@@ -82,3 +82,13 @@ add_test(NAME coupling_stability_limit_both_sides
           ${KERF_PY} ${SUPPORT}/coupled_check.py)
 set_tests_properties(coupling_stability_limit_both_sides PROPERTIES LABELS "verification;mpi" PROCESSORS 2
   ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+# Restart on another rank count (2 -> 3) continues the pore pressure to 1e-8 (the
+# particle decomposition changes, so bits may differ in the solver's reductions).
+add_test(NAME coupled_restart_np2_on_np3
+  COMMAND bash -c "rm -rf '${CWORK}/coupled_restart_np3' && cp -r '${CWORK}/coupled_ranks_np2' '${CWORK}/coupled_restart_np3' \
+&& rm '${CWORK}/coupled_restart_np3/checkpoint/ckpt_000000000100.h5' \
+&& ${MPIEXEC_EXECUTABLE} --oversubscribe -np 3 $<TARGET_FILE:kerf> run '${COUPLED}/ranks.yaml' --out '${CWORK}/coupled_restart_np3' -q \
+   --set output.vtk_interval=50 --restart '${CWORK}/coupled_restart_np3/checkpoint/ckpt_000000000050.h5' \
+&& ${KERF_PY} '${SUPPORT}/coupled_check.py' ranks '${CWORK}/coupled_ranks_np2' '${CWORK}/coupled_restart_np3'")
+set_tests_properties(coupled_restart_np2_on_np3 PROPERTIES LABELS "verification;mpi" FIXTURES_REQUIRED coupled_ranks_np2
+  PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
