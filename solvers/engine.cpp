@@ -329,7 +329,7 @@ void Engine::compute_forces() {
     // Drained: the still water's pressure gradient on each grain is its buoyancy.
     const Vec3 per_volume = -s.fluid.water_density * s.gravity;
     for (std::size_t i = 0; i < p.n_owned(); ++i)
-      p.f[i] += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3) * per_volume;
+      p.f[i] += (4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i]) * per_volume;
   }
 }
 

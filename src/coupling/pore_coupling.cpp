@@ -115,7 +115,7 @@ CellWindow PoreCoupling::particle_window(const ParticleStore& p) const {
 void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShape> tools) {
   const auto t0 = Clock::now();
   const FluidGridSpec& g = spec_.grid;
-  const CellWindow w = particle_window(p);
+  const CellWindow w = window_ = particle_window(p);
   const std::size_t nw = w.size();
   std::vector<double> dep(4 * nw, 0.0);
   // Every contribution is rounded to a whole number of quanta (2^-50 of a full cell),
@@ -342,7 +342,9 @@ void PoreCoupling::cell_forces() {
 void PoreCoupling::interpolate(ParticleStore& p) {
   const auto t0 = Clock::now();
   cell_forces();
-  const CellWindow w = particle_window(p);
+  // The grains have not moved since coarse_grain(): its window and spans still hold.
+  const bool stored = spans_.count() == 3 * p.n_owned();
+  const CellWindow w = stored ? window_ : particle_window(p);
   const std::span<const FluidField> fields(kInterpolated,
                                            spec_.closure == DragClosure::Darcy ? 7 : kNumInterpolated);
   grid_->gather(fields, w, window_values_);
@@ -353,7 +355,6 @@ void PoreCoupling::interpolate(ParticleStore& p) {
     for (std::size_t at = 0; at < nw; ++at) cell_major_[at * nf + f] = window_values_[f * nw + at];
   const FluidGridSpec& g = spec_.grid;
   double cell[kNumInterpolated] = {};
-  const bool stored = spans_.count() == 3 * p.n_owned();
   for (std::size_t i = 0; i < p.n_owned(); ++i) {
     KernelSpan1D span[3];
     for (int d = 0; d < 3; ++d)

@@ -441,8 +441,8 @@ void read_particles(const H5File& f, const Comm& comm, ParticleStore& particles)
     if (!(info.flags & kCheckpoint)) return;
     const std::string path = "/particles/" + std::string(info.name);
     // A bed prepared without pore water holds no held fluid forces: they start at zero.
-    // (resize above zeroed them)
-    if (info.name.starts_with("fluid_") && H5Lexists(f.file.get(), path.c_str(), H5P_DEFAULT) <= 0) return;
+    // A bed written before an optional field existed: resize above zeroed it.
+    if ((info.flags & kOptional) && H5Lexists(f.file.get(), path.c_str(), H5P_DEFAULT) <= 0) return;
     using T = typename std::decay_t<decltype(column)>::value_type;
     read_table<typename FieldColumns<T>::Scalar>(f, path, column.data(), rows, field_shape<T>());
   });

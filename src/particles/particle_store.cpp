@@ -1,15 +1,19 @@
 #include "kerf/particles/particle_store.hpp"
 
 #include <numbers>
+#include <type_traits>
 
 namespace kerf {
 
 void ParticleStore::resize(std::size_t n) {
   const std::size_t old = size();
-  for_each_field([n](const FieldInfo&, auto& column) { column.resize(n); });
-  // Eigen vectors are not zeroed by value-initialisation; the held fluid force is the
-  // one Vec3 field a new particle may carry unset (dry runs never write it).
-  for (std::size_t i = old; i < n; ++i) fluid_force[i].setZero();
+  // Eigen vectors are not zeroed by value-initialisation: new entries of every Vec3
+  // field start at zero like the scalar ones (a dry run never writes fluid_force).
+  for_each_field([n, old](const FieldInfo&, auto& column) {
+    column.resize(n);
+    if constexpr (std::is_same_v<typename std::decay_t<decltype(column)>::value_type, Vec3>)
+      for (std::size_t i = old; i < n; ++i) column[i].setZero();
+  });
   if (n_owned_ > n) n_owned_ = n;
 }
 

@@ -139,6 +139,7 @@ class PoreCoupling {
     std::vector<double> w_;
   };
   StoredSpans spans_;
+  CellWindow window_;  ///< the particle window of the last coarse_grain()
   double skeleton_porosity_sum_ = 0.0, skeleton_cells_ = 0.0;
   Vec3 skeleton_centres_max_ = Vec3::Zero(), skeleton_centres_min_ = Vec3::Zero();
 };

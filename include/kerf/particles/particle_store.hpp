@@ -22,6 +22,7 @@ enum FieldFlag : unsigned {
   kMigrate = 1u << 2,      ///< carried when the owner rank changes
   kCheckpoint = 1u << 3,   ///< written to / read from HDF5 checkpoints
   kOutput = 1u << 4,       ///< written to VTK
+  kOptional = 1u << 5,     ///< a checkpoint without it reads it as zero (fields added later)
 };
 
 struct FieldInfo {
@@ -79,8 +80,8 @@ class ParticleStore {
     visit(FieldInfo{"torque", kMigrate | kCheckpoint}, torque);
     visit(FieldInfo{"x_list_ref", kGhostBuild | kMigrate | kCheckpoint}, x_list_ref);
     visit(FieldInfo{"image", kGhostBuild}, image);
-    visit(FieldInfo{"fluid_force", kMigrate | kCheckpoint | kOutput}, fluid_force);
-    visit(FieldInfo{"fluid_drag", kMigrate | kCheckpoint}, fluid_drag);
+    visit(FieldInfo{"fluid_force", kMigrate | kCheckpoint | kOptional | kOutput}, fluid_force);
+    visit(FieldInfo{"fluid_drag", kMigrate | kCheckpoint | kOptional}, fluid_drag);
   }
 
   std::size_t size() const { return gid.size(); }
