@@ -71,8 +71,9 @@ void Engine::start() {
   for (auto& s : sim_.surfaces) s->set_time(sim_.time);
   sim_.list_time = sim_.time;
   sim_.decomp.repartition(sim_.decomp.block_weights(sim_.particles, kStartParticleWeight, {}));
-  sim_.pair_records.stride = sim_.surface_records.stride = sim_.history_stride;
-  sim_.pair_list.stride = sim_.history_stride;
+  sim_.pair_records.stride = sim_.pair_history_stride;
+  sim_.surface_records.stride = sim_.surface_history_stride();
+  sim_.pair_list.stride = sim_.pair_history_stride;
   rebuild(true);
   compute_forces();
   accumulate_surface_sums();
@@ -84,7 +85,7 @@ void Engine::resume() {
       Decomposition(sim_.comm, sim_.box, 2.0 * sim_.max_radius + sim_.skin, sim_.balance.block_bins);
   for (auto& s : sim_.surfaces) s->set_time(sim_.time);
   sim_.decomp.repartition(sim_.decomp.block_weights(sim_.particles, kStartParticleWeight, {}));
-  sim_.pair_list.stride = sim_.history_stride;
+  sim_.pair_list.stride = sim_.pair_history_stride;
   // The lists are a function of x_list_ref and list_time, both restored: the same
   // lists as the uninterrupted run, without touching positions.
   rebuild(false);
@@ -292,7 +293,7 @@ void Engine::rebuild(bool due) {
   {
     ScopedPhase ph(timers_, Phase::Neighbor);
     build_pair_list(s.particles, s.decomp.grid(), s.skin, s.pair_records, s.pair_list);
-    build_surface_lists(s.particles, s.surfaces, list_offsets(s), s.skin, s.history_stride, s.surface_records,
+    build_surface_lists(s.particles, s.surfaces, list_offsets(s), s.skin, s.surface_history_stride(), s.surface_records,
                         s.surface_lists);
     s.pair_records.clear();
     s.surface_records.clear();
@@ -386,7 +387,8 @@ double Engine::particle_imbalance() const {
 }
 
 void Engine::collect_history(HistoryRecords& pairs, HistoryRecords& surfaces) const {
-  pairs.stride = surfaces.stride = sim_.history_stride;
+  pairs.stride = sim_.pair_history_stride;
+  surfaces.stride = sim_.surface_history_stride();
   collect_pair_history(sim_.particles, sim_.pair_list, pairs);
   collect_surface_history(sim_.particles, sim_.surface_lists, surfaces);
 }

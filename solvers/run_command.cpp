@@ -90,7 +90,8 @@ void initial_particles(const Deck& deck, Simulation& sim, const std::filesystem:
   if (part.sub("generate").flag("reuse") && bed_settings(bed) == settings) {
     log::info("particles: reusing the bed in " + bed.string());
     HistoryRecords a, b;
-    a.stride = b.stride = sim.history_stride;
+    a.stride = sim.pair_history_stride;
+    b.stride = sim.surface_history_stride();
     const CheckpointMeta meta = read_checkpoint(sim.comm, bed, sim.particles, a, b);
     const int mat = sim.materials.id(part.str("material"));
     const Vec3 v0 = part.vec3("velocity");
@@ -289,7 +290,8 @@ int run_command(const RunOptions& opts) {
   const bool resumed = !restart.empty();
   if (resumed) {
     check_checkpoint_materials(restart, read_checkpoint_meta(comm, restart).deck_yaml, sim.materials);
-    sim.pair_records.stride = sim.surface_records.stride = sim.history_stride;
+    sim.pair_records.stride = sim.pair_history_stride;
+    sim.surface_records.stride = sim.surface_history_stride();
     const CheckpointMeta meta =
         read_checkpoint(comm, restart, sim.particles, sim.pair_records, sim.surface_records);
     derive_particle_masses(sim);

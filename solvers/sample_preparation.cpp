@@ -244,9 +244,10 @@ void save_bed(Simulation& sim, const std::filesystem::path& file, const std::str
   meta.removed = sim.removed;
   meta.deck_yaml = settings;
   meta.version = version();
-  HistoryRecords none;
-  none.stride = sim.history_stride;
-  write_checkpoint(sim.comm, file, meta, sim.particles, none, none);
+  HistoryRecords pairs, surfaces;
+  pairs.stride = sim.pair_history_stride;
+  surfaces.stride = sim.surface_history_stride();
+  write_checkpoint(sim.comm, file, meta, sim.particles, pairs, surfaces);
 }
 
 std::string bed_settings(const std::filesystem::path& file) {

@@ -505,9 +505,11 @@ void read_history(const H5File& f, const std::string& group, HistoryRecords& rec
   }
 }
 
-void check_stride(const H5File& f, const char* attribute, const HistoryRecords& records) {
+// A file without records (a bed) fits any stride: there is nothing to misread.
+void check_stride(const H5File& f, const char* attribute, const std::string& group,
+                  const HistoryRecords& records) {
   const auto stored = read_attribute<std::int32_t>(f, attribute);
-  if (stored != records.stride)
+  if (stored != records.stride && table_rows(f, group + "/keys") > 0)
     f.fail(std::string(attribute) + " is " + std::to_string(stored) + " but the contact model needs " +
            std::to_string(records.stride));
 }
@@ -663,8 +665,8 @@ CheckpointMeta read_checkpoint(const Comm& comm, const fs::path& file, ParticleS
                                HistoryRecords& pair_history, HistoryRecords& surface_history) {
   const H5File f = open_file(comm, file);
   CheckpointMeta meta = read_meta(f);
-  check_stride(f, "pair_history_stride", pair_history);
-  check_stride(f, "surface_history_stride", surface_history);
+  check_stride(f, "pair_history_stride", kPairGroup, pair_history);
+  check_stride(f, "surface_history_stride", kSurfaceGroup, surface_history);
   read_particles(f, comm, particles);
   if (static_cast<std::int64_t>(comm.sum(static_cast<std::int64_t>(particles.n_owned()))) != meta.n_particles)
     f.fail("n_particles attribute disagrees with the particle tables");

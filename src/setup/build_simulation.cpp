@@ -163,8 +163,9 @@ void configure_simulation(const Deck& deck, const Comm& comm, Simulation& sim) {
 
   const DeckView contact = root.sub("contact");
   sim.model = contact_model_from_name(contact.str("model"));
-  sim.history_stride =
+  sim.contact_history =
       dispatch_contact_model(sim.model, [](auto law) { return decltype(law)::kHistorySize; });
+  sim.pair_history_stride = sim.contact_history;
   sim.skin = contact.real("skin");
 
   configure_materials(root, sim);
@@ -205,7 +206,8 @@ void load_particles_from_file(const Deck& deck, Simulation& sim) {
   if (ext == ".h5" || ext == ".hdf5") {
     if (!std::filesystem::exists(file)) throw InputError(key, "file not found: " + file.string());
     HistoryRecords pairs, surfs;
-    pairs.stride = surfs.stride = sim.history_stride;
+    pairs.stride = sim.pair_history_stride;
+    surfs.stride = sim.surface_history_stride();
     const CheckpointMeta meta = read_checkpoint(sim.comm, file, sim.particles, pairs, surfs);
     auto& p = sim.particles;
     for (std::size_t i = 0; i < p.n_owned(); ++i) {

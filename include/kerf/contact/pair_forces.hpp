@@ -71,8 +71,8 @@ inline void pair_kinematics(PairLanes<W>& q, ContactBatch<W>& b) {
 }  // namespace detail
 
 /// Adds contact forces and torques to f and torque of all local particles (ghost
-/// entries receive partial sums that are discarded). Zeroes the history of listed pairs
-/// that are not in contact.
+/// entries receive partial sums that are discarded). Zeroes the contact law's history of
+/// listed pairs that are not in contact.
 ///
 /// Pairs in contact are gathered into batches of kContactLanes, evaluated lane-wise
 /// (vectorised), then scattered in list order: each particle still sums its pair forces
@@ -175,8 +175,9 @@ PairForceStats compute_pair_forces(ParticleStore& p, PairList& list, const PairT
       double* h = history + static_cast<std::size_t>(e) * stride;
       if (dist2 >= rsum * rsum) {
         // Most separated pairs were separated last step too: leave their (zero)
-        // history lines clean rather than write them again.
-        if (h[0] != 0.0 || h[1] != 0.0 || h[2] != 0.0) std::fill(h, h + stride, 0.0);
+        // history lines clean rather than write them again. Only the contact law's
+        // part: a bond (after it in the line) outlives the touching.
+        if (h[0] != 0.0 || h[1] != 0.0 || h[2] != 0.0) std::fill(h, h + Law::kHistorySize, 0.0);
         continue;
       }
       const int l = b.n++;

@@ -83,7 +83,13 @@ struct Simulation {
   MaterialTable materials;
   PairTable pairs;
   ContactModel model = ContactModel::HertzMindlin;
-  int history_stride = 3;
+  /// History doubles of one contact of the contact law (tangential spring ...): what a
+  /// surface contact carries, and the first part of a pair's history.
+  int contact_history = 3;
+  /// History doubles per pair: the contact law's part, then the bond state when the run
+  /// has bonds (BondLayout).
+  int pair_history_stride = 3;
+  int surface_history_stride() const { return contact_history; }
   double skin = 0.0;
   double max_radius = 0.0;  ///< largest particle radius anywhere (bin sizing)
 
