@@ -75,9 +75,25 @@ void Engine::start() {
   sim_.surface_records.stride = sim_.surface_history_stride();
   sim_.pair_list.stride = sim_.pair_history_stride;
   rebuild(true);
-  compute_forces();
+  if (sim_.bonds.install_pending) install_bonds_now();
+  compute_forces(false);
   accumulate_surface_sums();
   sums_ = SurfaceSums{};
+}
+
+void Engine::install_bonds_now() {
+  Simulation& s = sim_;
+  BondRun& b = s.bonds;
+  std::vector<RegionBox> boxes;
+  for (const DamageRegion& r : b.regions) boxes.push_back({r.lo, r.hi});
+  install_bonds(s.particles, s.pair_list, b.model, s.box, b.offset, boxes);
+  std::vector<double> counts = count_bonds(s.particles, s.pair_list, b.offset, boxes.size());
+  const double made = counts[0];
+  s.comm.sum_in_place(counts);
+  b.initial = std::llround(counts[0]);
+  for (std::size_t k = 0; k < b.regions.size(); ++k) b.regions[k].initial = std::llround(counts[k + 1]);
+  b.local_bonds = made;
+  b.install_pending = false;
 }
 
 void Engine::resume() {
@@ -136,9 +152,10 @@ StepFlags Engine::step(bool want_progress) {
     ScopedPhase ph(timers_, Phase::Comm);
     s.decomp.update_ghosts(s.particles);
   }
-  compute_forces();
+  compute_forces(true);
   {
     ScopedPhase ph(timers_, Phase::Integrate);
+    if (s.local_damping > 0.0) apply_local_damping(s.particles, s.local_damping, s.gravity);
     verlet_second_half(s.particles, dt, s.gravity);
     if (drag_rate_ > 0.0) {
       const double keep = 1.0 - std::min(1.0, drag_rate_ * dt);
@@ -293,8 +310,8 @@ void Engine::rebuild(bool due) {
   {
     ScopedPhase ph(timers_, Phase::Neighbor);
     build_pair_list(s.particles, s.decomp.grid(), s.skin, s.pair_records, s.pair_list);
-    build_surface_lists(s.particles, s.surfaces, list_offsets(s), s.skin, s.surface_history_stride(), s.surface_records,
-                        s.surface_lists);
+    build_surface_lists(s.particles, s.surfaces, list_offsets(s), s.skin, s.surface_history_stride(),
+                        s.surface_records, s.surface_lists);
     s.pair_records.clear();
     s.surface_records.clear();
   }
@@ -302,7 +319,7 @@ void Engine::rebuild(bool due) {
   if (due) ++s.rebuilds;
 }
 
-void Engine::compute_forces() {
+void Engine::compute_forces(bool advance) {
   Simulation& s = sim_;
   auto& p = s.particles;
   {
@@ -313,6 +330,16 @@ void Engine::compute_forces() {
       using Law = decltype(law);
       pair_stats_ = compute_pair_forces<Law>(p, s.pair_list, s.pairs, s.box, s.dt());
     });
+  }
+  if (s.bonds.model.enabled) {
+    ScopedPhase ph(timers_, Phase::Bonds);
+    // Outside a step (start, after changing particles) nothing has moved: the bonds'
+    // loads are applied as they stand, with no increment.
+    BondRun& b = s.bonds;
+    const BondCounts c = compute_bond_forces(p, s.pair_list, b.model, s.box, b.offset, advance ? s.dt() : 0.0,
+                                             b.max_gap, s.step + (advance ? 1 : 0), s.time, b.events);
+    b.local_bonds = c.bonds;
+    b.broken_since_output += c.broken;
   }
   {
     ScopedPhase ph(timers_, Phase::Walls);

@@ -31,7 +31,7 @@ class Engine {
   /// Forces a full rebuild now (sample preparation after changing radii).
   void force_rebuild() { rebuild(true); }
   /// Forces on all particles from the current state (after changing particles).
-  void recompute_forces() { compute_forces(); }
+  void recompute_forces() { compute_forces(false); }
   /// Global viscous drag rate [1/s] on owned particles, for sample preparation only
   /// (0 in every physical run): v and omega lose rate*dt of themselves per step.
   void set_drag(double rate) { drag_rate_ = rate; }
@@ -59,7 +59,10 @@ class Engine {
 
  private:
   void rebuild(bool due);
-  void compute_forces();
+  /// `advance`: a step's forces (bonds take the step's increment); false re-evaluates
+  /// the current state.
+  void compute_forces(bool advance);
+  void install_bonds_now();
   /// Every fluid.interval steps in darcy mode: coarse-grain, solve, held forces.
   void exchange_pore_water();
   void apply_due_maintenance();

@@ -12,6 +12,7 @@
 #include "kerf/core/version.hpp"
 #include "kerf/io/checkpoint.hpp"
 #include "kerf/io/run_info.hpp"
+#include "kerf/setup/bond_setup.hpp"
 #include "kerf/setup/build_simulation.hpp"
 #include "kerf/setup/deck_schema.hpp"
 #include "kerf/setup/fluid_setup.hpp"
@@ -290,6 +291,8 @@ int run_command(const RunOptions& opts) {
   const bool resumed = !restart.empty();
   if (resumed) {
     check_checkpoint_materials(restart, read_checkpoint_meta(comm, restart).deck_yaml, sim.materials);
+    configure_bonds(deck, sim);
+    sim.bonds.install_pending = false;
     sim.pair_records.stride = sim.pair_history_stride;
     sim.surface_records.stride = sim.surface_history_stride();
     const CheckpointMeta meta =
@@ -302,7 +305,17 @@ int run_command(const RunOptions& opts) {
     sim.removed = meta.removed;
     sim.rebuilds = meta.rebuilds;
     sim.n_global = meta.n_particles;
+    if (sim.bonds.model.enabled) {
+      if (meta.bonds_initial < 0 || meta.region_bonds_initial.size() != sim.bonds.regions.size())
+        throw InputError("bonds", "the checkpoint " + restart.string() +
+                                      " was written without these bonds (bonds.model or bonds.damage_regions "
+                                      "differ from the run that wrote it)");
+      sim.bonds.initial = meta.bonds_initial;
+      for (std::size_t k = 0; k < sim.bonds.regions.size(); ++k)
+        sim.bonds.regions[k].initial = meta.region_bonds_initial[k];
+    }
     finalize_particle_dependent(deck, sim);
+    finalize_bonds(deck, sim);
     if (sim.dt() != meta.dt) {
       log::warn("the checkpoint was written with dt = " + std::to_string(meta.dt) +
                 " s; continuing with it (the deck gives " + std::to_string(sim.dt()) + " s)");
@@ -313,7 +326,9 @@ int run_command(const RunOptions& opts) {
               std::to_string(meta.ranks) + " rank(s))");
   } else {
     initial_particles(deck, sim, out);
+    configure_bonds(deck, sim);
     finalize_particle_dependent(deck, sim);
+    finalize_bonds(deck, sim);
     check_initial_overlaps(sim);
   }
   sim.steps_to_run = requested_steps(deck, sim.dt());

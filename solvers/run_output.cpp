@@ -1,7 +1,12 @@
 #include "run_output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <tuple>
 
 #include "kerf/core/log.hpp"
 #include "kerf/core/version.hpp"
@@ -18,6 +23,11 @@ RunOutput::RunOutput(Simulation& sim, Engine& engine, const std::filesystem::pat
       deck_yaml_(std::move(deck_yaml)),
       series_(out / "series.csv", series_columns(), resume_step, sim.comm.root()),
       started_(std::chrono::steady_clock::now()) {
+  if (sim.bonds.model.enabled) {
+    if (resume_step >= 0 && sim.comm.root()) load_crack_log(resume_step);
+    cracks_ = SeriesWriter(out / "cracks.csv", {"step", "time", "x", "y", "z", "mode", "a", "b", "set"},
+                           resume_step, sim.comm.root());
+  }
   if (sim.output.vtk_interval > 0) vtk_ = VtkOutput(sim.comm, out / "vtk", resume_step);
   first_step_ = sim.step;
   if (resume_step < 0) {
@@ -46,6 +56,10 @@ std::vector<std::string> RunOutput::series_columns() const {
   }
   if (sim_.fluid.mode == FluidMode::Darcy)
     for (const char* a : {"pore_p_min", "pore_p_max", "cavitated_volume", "fluid_iterations"}) c.push_back(a);
+  if (sim_.bonds.model.enabled) {
+    for (const char* a : {"bonds", "bonds_broken", "damage"}) c.push_back(a);
+    for (const DamageRegion& r : sim_.bonds.regions) c.push_back("damage_" + r.name);
+  }
   return c;
 }
 
@@ -65,6 +79,12 @@ void RunOutput::write_series_row() {
                                   : sim_.surfaces[k]->step_torque;
     for (int d = 0; d < 3; ++d) buf.push_back(f[d]);
     for (int d = 0; d < 3; ++d) buf.push_back(t[d]);
+  }
+  const std::size_t bond_at = buf.size();
+  const BondRun& bonds = sim_.bonds;
+  if (bonds.model.enabled) {
+    const std::vector<double> counts = count_bonds(p, sim_.pair_list, bonds.offset, bonds.regions.size());
+    buf.insert(buf.end(), counts.begin(), counts.end());
   }
   sim_.comm.sum_in_place(buf);
   double overlap =
@@ -109,9 +129,79 @@ void RunOutput::write_series_row() {
     row.push_back(st.cavitated_volume);
     row.push_back(static_cast<double>(st.iterations));
   }
+  if (bonds.model.enabled) {
+    auto damage = [](double now, std::int64_t initial) {
+      return initial > 0 ? 1.0 - now / static_cast<double>(initial) : 0.0;
+    };
+    const double now = std::round(buf[bond_at]);
+    row.push_back(now);
+    row.push_back(static_cast<double>(bonds.initial) - now);
+    row.push_back(damage(now, bonds.initial));
+    for (std::size_t k = 0; k < bonds.regions.size(); ++k)
+      row.push_back(damage(std::round(buf[bond_at + 1 + k]), bonds.regions[k].initial));
+    write_cracks();
+  }
   series_.write_row(row);
   if (sim_.comm.root()) rows_.push_back(row);
   last_row_step_ = sim_.step;
+}
+
+void RunOutput::write_cracks() {
+  constexpr std::size_t kFields = 9;
+  std::vector<double> mine;
+  for (const CrackEvent& e : sim_.bonds.events)
+    mine.insert(mine.end(),
+                {static_cast<double>(e.step), e.time, e.x.x(), e.x.y(), e.x.z(), static_cast<double>(e.mode),
+                 static_cast<double>(e.a), static_cast<double>(e.b), static_cast<double>(e.set)});
+  sim_.bonds.events.clear();
+  std::vector<std::byte> bytes(mine.size() * sizeof(double));
+  std::memcpy(bytes.data(), mine.data(), bytes.size());
+  const std::vector<std::byte> all = sim_.comm.all_gather(bytes);
+  if (!sim_.comm.root()) return;
+  std::vector<double> values(all.size() / sizeof(double));
+  std::memcpy(values.data(), all.data(), values.size() * sizeof(double));
+  std::vector<std::vector<double>> rows;
+  for (std::size_t k = 0; k + kFields <= values.size(); k += kFields)
+    rows.emplace_back(values.begin() + static_cast<std::ptrdiff_t>(k),
+                      values.begin() + static_cast<std::ptrdiff_t>(k + kFields));
+  // (step, a, b) is unique: the order of the ranks' parts does not matter.
+  std::sort(rows.begin(), rows.end(), [](const auto& x, const auto& y) {
+    return std::tie(x[0], x[6], x[7]) < std::tie(y[0], y[6], y[7]);
+  });
+  for (const auto& r : rows) {
+    cracks_.write_row(r);
+    CrackEvent e;
+    e.step = static_cast<std::int64_t>(r[0]);
+    e.time = r[1];
+    e.x = Vec3(r[2], r[3], r[4]);
+    e.mode = static_cast<BondFailure>(static_cast<int>(r[5]));
+    e.a = static_cast<std::int64_t>(r[6]);
+    e.b = static_cast<std::int64_t>(r[7]);
+    e.set = static_cast<int>(r[8]);
+    crack_log_.push_back(e);
+  }
+}
+
+void RunOutput::load_crack_log(std::int64_t up_to_step) {
+  std::ifstream in(out_ / "cracks.csv");
+  std::string line;
+  if (!std::getline(in, line)) return;  // header
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) v.push_back(std::strtod(cell.c_str(), nullptr));
+    if (v.size() < 9 || static_cast<std::int64_t>(v[0]) > up_to_step) continue;
+    CrackEvent e;
+    e.step = static_cast<std::int64_t>(v[0]);
+    e.time = v[1];
+    e.x = Vec3(v[2], v[3], v[4]);
+    e.mode = static_cast<BondFailure>(static_cast<int>(v[5]));
+    e.a = static_cast<std::int64_t>(v[6]);
+    e.b = static_cast<std::int64_t>(v[7]);
+    e.set = static_cast<int>(v[8]);
+    crack_log_.push_back(e);
+  }
 }
 
 GridBlock RunOutput::cell_block(FluidField field, const std::string& name) const {
@@ -132,6 +222,11 @@ GridBlock RunOutput::cell_block(FluidField field, const std::string& name) const
 }
 
 void RunOutput::write_vtk() {
+  if (sim_.bonds.model.enabled) {
+    std::vector<double> per;
+    count_particle_bonds(sim_.particles, sim_.pair_list, sim_.bonds.offset, per);
+    sim_.particles.bonds.assign(per.begin(), per.end());
+  }
   vtk_.write_particles(sim_.step, sim_.time, sim_.particles);
   std::vector<SurfaceMesh> meshes;
   const auto forces = engine_.global_step_forces();
@@ -144,6 +239,19 @@ void RunOutput::write_vtk() {
   }
   vtk_.write_surfaces(sim_.step, sim_.time, meshes);
   if (sim_.fluid.mode == FluidMode::Darcy) write_fluid_vtk();
+  if (sim_.bonds.model.enabled) {
+    write_cracks();
+    PointCloud cloud;
+    std::vector<double> mode, time, set;
+    for (const CrackEvent& e : crack_log_) {
+      cloud.points.push_back(e.x);
+      mode.push_back(static_cast<double>(e.mode));
+      time.push_back(e.time);
+      set.push_back(static_cast<double>(e.set));
+    }
+    cloud.fields = {{"mode", std::move(mode)}, {"time", std::move(time)}, {"set", std::move(set)}};
+    vtk_.write_cracks(sim_.step, sim_.time, cloud);
+  }
 }
 
 void RunOutput::write_fluid_vtk() {
@@ -188,6 +296,13 @@ void RunOutput::write_checkpoint_now(const std::filesystem::path& file) {
   meta.rebuilds = sim_.rebuilds;
   meta.deck_yaml = deck_yaml_;
   meta.version = version();
+  if (sim_.bonds.model.enabled) {
+    // Breaks up to this step are on disk before a restart could begin from it.
+    write_cracks();
+    cracks_.flush();
+    meta.bonds_initial = sim_.bonds.initial;
+    for (const DamageRegion& r : sim_.bonds.regions) meta.region_bonds_initial.push_back(r.initial);
+  }
   if (sim_.comm.root()) std::filesystem::create_directories(file.parent_path());
   sim_.comm.barrier();
   std::vector<GridBlock> grids;
@@ -209,6 +324,7 @@ void RunOutput::after_step(bool progress_due) {
 void RunOutput::write_final() {
   if (last_row_step_ != sim_.step) write_series_row();
   series_.flush();
+  cracks_.flush();
   if (sim_.output.vtk_interval > 0 && sim_.step % sim_.output.vtk_interval != 0) write_vtk();
   const auto file = checkpoint_path(out_ / "checkpoint", sim_.step);
   if (!std::filesystem::exists(file)) write_checkpoint_now(file);

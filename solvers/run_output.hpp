@@ -36,6 +36,11 @@ class RunOutput {
 
  private:
   void write_series_row();
+  /// Collective: every rank's breaks since the last call to rank 0, into cracks.csv (in
+  /// step, gid order: the same file on any rank count) and the crack log for VTK.
+  void write_cracks();
+  /// Rank 0 on restart: the breaks up to the checkpoint step, from cracks.csv.
+  void load_crack_log(std::int64_t up_to_step);
   void write_vtk();
   void write_fluid_vtk();
   std::vector<std::string> series_columns() const;
@@ -47,6 +52,8 @@ class RunOutput {
   std::filesystem::path out_;
   std::string deck_yaml_;
   SeriesWriter series_;
+  SeriesWriter cracks_;
+  std::vector<CrackEvent> crack_log_;  ///< rank 0: every break of the run so far
   VtkOutput vtk_;
   std::vector<std::vector<double>> rows_;
   std::int64_t last_row_step_ = -1;

@@ -11,7 +11,8 @@ kerf_add_module(particles
   DEPENDS kerf_core)
 
 kerf_add_module(contact
-  SOURCES contact/material.cpp contact/pair_coeffs.cpp contact/contact_models.cpp
+  SOURCES contact/material.cpp contact/pair_coeffs.cpp contact/contact_models.cpp contact/bond_model.cpp
+          contact/bond_forces.cpp
   DEPENDS kerf_particles)
 
 kerf_add_module(parallel
@@ -33,7 +34,7 @@ kerf_add_module(io
 
 kerf_add_module(setup
   SOURCES setup/deck_schema.cpp setup/build_simulation.cpp setup/particle_input.cpp
-          setup/sample_generator.cpp setup/fluid_setup.cpp
+          setup/sample_generator.cpp setup/fluid_setup.cpp setup/bond_setup.cpp
   DEPENDS kerf_geometry kerf_neighbor kerf_parallel kerf_io kerf_coupling)
 vtk_module_autoinit(TARGETS kerf_io MODULES ${VTK_LIBRARIES})
 

@@ -376,6 +376,11 @@ void write_meta(const H5File& f, const CheckpointMeta& meta, int pair_stride, in
   write_attribute(f, "version", meta.version);
   write_attribute(f, "pair_history_stride", std::int32_t{pair_stride});
   write_attribute(f, "surface_history_stride", std::int32_t{surface_stride});
+  if (meta.bonds_initial >= 0) {
+    write_attribute(f, "bonds_initial", meta.bonds_initial);
+    for (std::size_t k = 0; k < meta.region_bonds_initial.size(); ++k)
+      write_attribute(f, ("bonds_initial_region_" + std::to_string(k)).c_str(), meta.region_bonds_initial[k]);
+  }
 }
 
 CheckpointMeta read_meta(const H5File& f) {
@@ -397,6 +402,16 @@ CheckpointMeta read_meta(const H5File& f) {
   meta.ranks = read_attribute<std::int32_t>(f, "ranks");
   meta.deck_yaml = read_string_attribute(f, "deck_yaml");
   meta.version = read_string_attribute(f, "version");
+  meta.pair_history_stride = read_attribute<std::int32_t>(f, "pair_history_stride");
+  meta.surface_history_stride = read_attribute<std::int32_t>(f, "surface_history_stride");
+  if (H5Aexists(f.file.get(), "bonds_initial") > 0) {
+    meta.bonds_initial = read_attribute<std::int64_t>(f, "bonds_initial");
+    for (std::size_t k = 0;; ++k) {
+      const std::string name = "bonds_initial_region_" + std::to_string(k);
+      if (H5Aexists(f.file.get(), name.c_str()) <= 0) break;
+      meta.region_bonds_initial.push_back(read_attribute<std::int64_t>(f, name.c_str()));
+    }
+  }
   return meta;
 }
 

@@ -38,6 +38,7 @@ namespace fs = std::filesystem;
 constexpr const char* kParticleStream = "particles";
 constexpr const char* kSurfaceStream = "surfaces";
 constexpr const char* kFluidStream = "fluid";
+constexpr const char* kCrackStream = "cracks";
 
 /// Zero-padded like the checkpoint names, so that a directory listing sorts by step.
 std::string step_tag(std::int64_t step) {
@@ -351,6 +352,29 @@ vtkSmartPointer<vtkPolyData> surface_polydata(const std::vector<SurfaceMesh>& su
   return polydata;
 }
 
+vtkSmartPointer<vtkPolyData> point_polydata(const PointCloud& cloud) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  auto vertices = vtkSmartPointer<vtkCellArray>::New();
+  for (const Vec3& p : cloud.points) {
+    const vtkIdType id = points->InsertNextPoint(p.data());
+    vertices->InsertNextCell(1, &id);
+  }
+  auto polydata = vtkSmartPointer<vtkPolyData>::New();
+  polydata->SetPoints(points);
+  polydata->SetVerts(vertices);
+  for (const auto& [name, values] : cloud.fields) {
+    if (values.size() != cloud.points.size())
+      throw Error("point field " + name + " has " + std::to_string(values.size()) + " values for " +
+                  std::to_string(cloud.points.size()) + " points");
+    auto a = vtkSmartPointer<vtkDoubleArray>::New();
+    a->SetName(name.c_str());
+    for (const double v : values) a->InsertNextValue(v);
+    polydata->GetPointData()->AddArray(a);
+  }
+  return polydata;
+}
+
 // --- .pvd collections ------------------------------------------------------------------------
 // VTK has no writer for them. kerf writes one <DataSet .../> per line and reads back only
 // files it wrote itself, so a line-based parse is enough.
@@ -434,6 +458,7 @@ VtkOutput::VtkOutput(const Comm& comm, const fs::path& dir, std::int64_t resume_
       restart_collection(dir_, kParticleStream, resume_after_step);
       restart_collection(dir_, kSurfaceStream, resume_after_step);
       restart_collection(dir_, kFluidStream, resume_after_step);
+      restart_collection(dir_, kCrackStream, resume_after_step);
     });
   // Also the barrier that keeps the other ranks from writing before the folder exists.
   throw_if_any(comm_, failure, "cannot prepare VTK output in " + dir_.string() + " (rank 0)");
@@ -459,6 +484,13 @@ void VtkOutput::write_surfaces(std::int64_t step, double time, const std::vector
   const std::string file = stem(kSurfaceStream, step) + ".vtp";
   write_xml<vtkXMLPolyDataWriter>(surface_polydata(surfaces), dir_ / file);
   add_to_collection(dir_, kSurfaceStream, time, file);
+}
+
+void VtkOutput::write_cracks(std::int64_t step, double time, const PointCloud& cracks) {
+  if (!comm_.root()) return;
+  const std::string file = stem(kCrackStream, step) + ".vtp";
+  write_xml<vtkXMLPolyDataWriter>(point_polydata(cracks), dir_ / file);
+  add_to_collection(dir_, kCrackStream, time, file);
 }
 
 void VtkOutput::write_cells(std::int64_t step, double time, const CellGridPiece& piece) {

@@ -1,6 +1,7 @@
 #include "kerf/particles/integrator.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace kerf {
 
@@ -30,6 +31,18 @@ void verlet_second_half(ParticleStore& p, double dt, const Vec3& gravity) {
   for (std::size_t i = 0; i < n; ++i) {
     if (p.flags[i] & kFlagFixed) continue;
     kick(p, i, half_dt, gravity);
+  }
+}
+
+void apply_local_damping(ParticleStore& p, double alpha, const Vec3& gravity) {
+  auto sign = [](double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); };
+  for (std::size_t i = 0; i < p.n_owned(); ++i) {
+    if (p.flags[i] & kFlagFixed) continue;
+    const Vec3 total = p.f[i] + p.mass[i] * gravity;
+    for (int a = 0; a < 3; ++a) {
+      p.f[i][a] -= alpha * std::abs(total[a]) * sign(p.v[i][a]);
+      p.torque[i][a] -= alpha * std::abs(p.torque[i][a]) * sign(p.omega[i][a]);
+    }
   }
 }
 

@@ -10,6 +10,7 @@
 #include "kerf/core/log.hpp"
 #include "kerf/geometry/surface.hpp"
 #include "kerf/io/checkpoint.hpp"
+#include "kerf/setup/bond_setup.hpp"
 #include "kerf/setup/particle_input.hpp"
 #include "number_text.hpp"
 
@@ -191,6 +192,7 @@ void configure_simulation(const Deck& deck, const Comm& comm, Simulation& sim) {
   sim.balance.interval = par.integer("rebalance_interval");
 
   const DeckView time = root.sub("time");
+  sim.local_damping = time.real("local_damping");
   if (time.integer("steps") > 0 && time.real("duration") > 0.0)
     throw InputError(time.key_path("steps"), "set time.steps or time.duration, not both");
 }
@@ -265,6 +267,12 @@ void derive_particle_masses(Simulation& sim) {
   }
 }
 
+// Bonded packings: about six bonds per grain and the rotational modes (bending, and the
+// shear force's lever arm on 2/5 m r^2) make the stable step a fraction of the one-bond
+// time; measured limit in doc/physics.md "Bonds".
+constexpr double kBondDefaultDtFraction = 0.15;
+constexpr double kBondMaxDtFraction = 0.5;
+
 void finalize_particle_dependent(const Deck& deck, Simulation& sim) {
   const auto& p = sim.particles;
   double r_max = 0.0, r_sum = 0.0;
@@ -302,6 +310,20 @@ void finalize_particle_dependent(const Deck& deck, Simulation& sim) {
     ts.max_fraction = Law::kMaxDtFraction;
     default_fraction = Law::kDefaultDtFraction;
   });
+  // Bonds add their axial stiffness kn Abar: where that limits the step more than the
+  // contact law does, the bond time is the reference (doc/physics.md "Bonds").
+  const double t_bond = bond_reference_time(sim);
+  if (kBondMaxDtFraction * t_bond < ts.max_fraction * ts.reference_time) {
+    ts.reference_time = t_bond;
+    ts.reference_name = "bond time sqrt(m / (kn Abar))";
+    ts.max_fraction = kBondMaxDtFraction;
+    default_fraction = kBondDefaultDtFraction;
+    double r_min = INFINITY;
+    for (std::size_t i = 0; i < p.n_owned(); ++i)
+      if (sim.bonds.model.bondable[static_cast<std::size_t>(p.material[i])])
+        r_min = std::min(r_min, p.radius[i]);
+    r_crit = sim.comm.min(r_min);
+  }
   const DeckView time = deck.root().sub("time");
   const double dt = time.real("dt");
   const double fraction = time.real("dt_fraction");

@@ -32,6 +32,14 @@ void declare_domain(Section& root) {
 
 void declare_time(Section& root) {
   Section& t = root.record("time", "Time stepping (velocity Verlet).");
+  t.param("local_damping", Type::Real)
+      .unit_("-")
+      .default_("0")
+      .non_negative()
+      .max_(1.0, true)
+      .doc_(
+          "Cundall local damping alpha: each force and torque component loses alpha |F| against its "
+          "velocity (quasi-static tests; 0 in dynamic runs)");
   t.param("dt", Type::Real)
       .unit_("s")
       .default_("0")
@@ -397,6 +405,96 @@ void declare_fluid(Section& root) {
         .doc_("no_flow, ambient (open water at the hydrostatic pressure) or inflow (fluid.inflow_flux)");
 }
 
+void declare_bond_strengths(Section& s, const std::string& dflt) {
+  s.param("tensile_strength", Type::Real)
+      .unit_("Pa")
+      .default_(dflt)
+      .non_negative()
+      .doc_("mean tensile strength sigma_c of the bonds");
+  s.param("tensile_strength_sd", Type::Real)
+      .unit_("Pa")
+      .default_("0")
+      .non_negative()
+      .doc_("standard deviation of sigma_c (normal, truncated at 3 sd; at most the mean)");
+  s.param("shear_strength", Type::Real)
+      .unit_("Pa")
+      .default_(dflt)
+      .non_negative()
+      .doc_("mean shear strength tau_c of the bonds");
+  s.param("shear_strength_sd", Type::Real)
+      .unit_("Pa")
+      .default_("0")
+      .non_negative()
+      .doc_("standard deviation of tau_c (at most the mean)");
+}
+
+void declare_bonds(Section& root) {
+  Section& b = root.record("bonds",
+                           "Bonded-particle model (rock): bonds made at the start between close particles, "
+                           "broken in tension or shear (doc/physics.md \"Bonds\").");
+  b.param("model", Type::Choice)
+      .choices_({"none", "parallel", "contact"})
+      .default_("none")
+      .doc_(
+          "none; parallel: Potyondy-Cundall parallel bond (force, bending and twisting moment); contact: "
+          "force-only bond, breaks when F_n or |F_s| reaches the strength times the bond area");
+  b.param("materials", Type::StringList)
+      .default_("[]")
+      .doc_("particle materials that bond (a bond needs both); empty = the particles' material");
+  b.param("gap_ratio", Type::Real)
+      .unit_("-")
+      .default_("0.05")
+      .non_negative()
+      .max_(0.5)
+      .doc_("bond pairs whose gap is at most gap_ratio (r_a + r_b) at the start (must fit in contact.skin)");
+  b.param("radius_multiplier", Type::Real)
+      .unit_("-")
+      .default_("1")
+      .positive()
+      .doc_("lambda: bond radius = lambda min(r_a, r_b)");
+  b.param("modulus", Type::Real)
+      .unit_("Pa")
+      .default_("0")
+      .non_negative()
+      .doc_("bond modulus Ebar_c: normal stiffness per area kn = Ebar_c / (r_a + r_b) (required)");
+  b.param("stiffness_ratio", Type::Real)
+      .unit_("-")
+      .default_("1")
+      .positive()
+      .doc_("kn / ks of the bonds (Poisson's ratio rises with it)");
+  declare_bond_strengths(b, "0");
+  b.param("seed", Type::Int).default_("1").non_negative().doc_("random seed of the strength scatter");
+
+  Section& j = b.list("joints", "Joint sets: bonds that cross one of the set's planes get its properties.");
+  j.param("name", Type::String).doc_("name (default joint<N>)");
+  j.param("normal", Type::Vec3).unit_("-").doc_("plane normal (or give dip and dip_direction)");
+  j.param("dip", Type::Real).unit_("deg").min_(0.0).max_(90.0).doc_("dip of the planes from the horizontal");
+  j.param("dip_direction", Type::Real)
+      .unit_("deg")
+      .min_(0.0)
+      .max_(360.0)
+      .doc_("azimuth of the dip, clockwise from +y (north) towards +x (east)");
+  j.param("origin", Type::Vec3).unit_("m").default_("[0, 0, 0]").doc_("a point on the first plane");
+  j.param("spacing", Type::Real).unit_("m").required_().positive().doc_("distance between planes");
+  j.param("count", Type::Int).default_("1").min_(1).doc_("number of planes");
+  declare_bond_strengths(j, "0");
+  j.param("modulus", Type::Real)
+      .unit_("Pa")
+      .default_("0")
+      .non_negative()
+      .doc_("bond modulus; 0 = the rock's");
+  j.param("stiffness_ratio", Type::Real)
+      .unit_("-")
+      .default_("0")
+      .non_negative()
+      .doc_("kn / ks; 0 = the rock's");
+
+  Section& r = b.list("damage_regions", "Boxes whose damage series.csv reports (damage_<name>).");
+  r.param("name", Type::String).required_().doc_("column suffix");
+  r.param("lo", Type::Vec3).unit_("m").required_().doc_("lower corner");
+  r.param("hi", Type::Vec3).unit_("m").required_().doc_("upper corner");
+}
+
 Section build() {
   Section root;
   root.doc = "A kerf run deck (YAML, SI units).";
@@ -410,6 +508,7 @@ Section build() {
   declare_walls(root);
   declare_tools(root);
   declare_fluid(root);
+  declare_bonds(root);
   declare_output(root);
   declare_guards(root);
   declare_parallel(root);

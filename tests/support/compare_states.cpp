@@ -21,7 +21,9 @@ struct State {
 
 State load(const char* file) {
   State s;
-  s.pairs.stride = s.surfaces.stride = 3;
+  const kerf::CheckpointMeta meta = kerf::read_checkpoint_meta(kerf::Comm(MPI_COMM_SELF), file);
+  s.pairs.stride = meta.pair_history_stride;
+  s.surfaces.stride = meta.surface_history_stride;
   s.meta = kerf::read_checkpoint(kerf::Comm(MPI_COMM_SELF), file, s.p, s.pairs, s.surfaces);
   s.by_gid.resize(s.p.n_owned());
   std::iota(s.by_gid.begin(), s.by_gid.end(), std::size_t{0});

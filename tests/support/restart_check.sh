@@ -4,7 +4,7 @@
 # later. Copies FULL to OUT as if that run had been killed after STEP (later checkpoints
 # gone, later series rows and VTK entries still there), restarts on NP ranks from the
 # STEP checkpoint and requires: the final state bit-identical to FULL's, and series.csv
-# and every .pvd identical to FULL's (nothing lost, nothing written twice).
+# (and cracks.csv) and every .pvd identical to FULL's (nothing lost, nothing written twice).
 set -euo pipefail
 np=$1 full=$2 out=$3 step=$4 kerf=$5 compare=$6 deck=$7
 shift 7
@@ -18,6 +18,7 @@ mpirun --oversubscribe -np "$np" "$kerf" run "$deck" --out "$out" -q --restart "
 final=$(ls "$full"/checkpoint/ckpt_*.h5 | sort | tail -n 1)
 "$compare" "$final" "$out/checkpoint/$(basename "$final")"
 cmp "$full/series.csv" "$out/series.csv"
+if [ -e "$full/cracks.csv" ]; then cmp "$full/cracks.csv" "$out/cracks.csv"; fi
 for pvd in "$full"/vtk/*.pvd; do
   [ -e "$pvd" ] || continue
   cmp "$pvd" "$out/vtk/$(basename "$pvd")"

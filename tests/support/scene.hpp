@@ -7,6 +7,7 @@
 
 #include "engine.hpp"
 #include "kerf/core/deck.hpp"
+#include "kerf/setup/bond_setup.hpp"
 #include "kerf/setup/build_simulation.hpp"
 #include "kerf/setup/deck_schema.hpp"
 #include "kerf/setup/particle_input.hpp"
@@ -38,7 +39,9 @@ class Scene {
     sim_.n_global = static_cast<std::int64_t>(spheres.size());
     sim_.next_gid = sim_.n_global;
     derive_particle_masses(sim_);
+    configure_bonds(deck_, sim_);
     finalize_particle_dependent(deck_, sim_);
+    finalize_bonds(deck_, sim_);
     sim_.steps_to_run = requested_steps(deck_, sim_.dt());
     engine_ = std::make_unique<Engine>(sim_);
     engine_->start();

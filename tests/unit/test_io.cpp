@@ -247,7 +247,7 @@ TEST_F(IoTest, CheckpointRoundTripIsBitIdentical) {
   ASSERT_EQ(read.n_owned(), 25u);
   EXPECT_EQ(read.size(), 25u);
   const auto expected_fields = checkpoint_bytes(written);
-  EXPECT_EQ(expected_fields.size(), 12u);
+  EXPECT_EQ(expected_fields.size(), 13u);
   EXPECT_EQ(checkpoint_bytes(read), expected_fields);
   for (std::size_t i = 0; i < read.size(); ++i) {  // left for the caller to derive
     EXPECT_EQ(read.mass[i], 0.0);

@@ -92,3 +92,7 @@ add_test(NAME coupled_restart_np2_on_np3
 && ${KERF_PY} '${SUPPORT}/coupled_check.py' ranks '${CWORK}/coupled_ranks_np2' '${CWORK}/coupled_restart_np3'")
 set_tests_properties(coupled_restart_np2_on_np3 PROPERTIES LABELS "verification;mpi" FIXTURES_REQUIRED coupled_ranks_np2
   PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+
+# Bonds through the step loop: single-bond loads and breaks, contact bonds, gap tolerance,
+# joints, strength scatter.
+kerf_gtest(test_bonds SOURCES test_bonds.cpp DEPENDS kerf_engine LABEL verification MPI_MAIN TIMEOUT 300)

@@ -22,6 +22,9 @@ struct ParallelBondParams {
   double shear_stiffness = 0;   ///< ks per unit area [Pa/m]
   double tensile_strength = 0;  ///< sigma_c [Pa]
   double shear_strength = 0;    ///< tau_c [Pa]
+  /// false: a contact bond (force only): no twist or bending moment, and it breaks on
+  /// F_n >= sigma_c A or |F_s| >= tau_c A.
+  bool moments = true;
 
   double area() const { return std::numbers::pi * radius * radius; }
   double inertia() const { return 0.25 * std::numbers::pi * radius * radius * radius * radius; }
@@ -73,8 +76,10 @@ inline BondFailure update_parallel_bond(const ParallelBondParams& p, const Vec3&
   const Vec3 du_s = du - du_n * normal, dth_s = dtheta - dth_n * normal;
   s.normal_force += p.normal_stiffness * p.area() * du_n;
   s.shear_force -= p.shear_stiffness * p.area() * du_s;
-  s.twist_moment -= p.shear_stiffness * p.polar() * dth_n;
-  s.bend_moment -= p.normal_stiffness * p.inertia() * dth_s;
+  if (p.moments) {
+    s.twist_moment -= p.shear_stiffness * p.polar() * dth_n;
+    s.bend_moment -= p.normal_stiffness * p.inertia() * dth_s;
+  }
   if (bond_tensile_stress(p, s) >= p.tensile_strength)
     s.failure = BondFailure::Tension;
   else if (bond_shear_stress(p, s) >= p.shear_strength)

@@ -23,12 +23,17 @@ struct CheckpointMeta {
   double dt = 0.0;
   double list_time = 0.0;  ///< time of the last list build (tool poses of the lists)
   std::int64_t next_gid = 0;
-  std::int64_t removed = 0;      ///< particles that left the domain so far
-  std::int64_t rebuilds = 0;     ///< list rebuilds so far (a series.csv column)
-  std::int64_t n_particles = 0;  ///< global count (filled by write/read)
-  int ranks = 1;                 ///< rank count that wrote it (filled by write)
-  std::string deck_yaml;         ///< the resolved deck, for reference
+  std::int64_t removed = 0;        ///< particles that left the domain so far
+  std::int64_t rebuilds = 0;       ///< list rebuilds so far (a series.csv column)
+  std::int64_t n_particles = 0;    ///< global count (filled by write/read)
+  int ranks = 1;                   ///< rank count that wrote it (filled by write)
+  int pair_history_stride = 0;     ///< filled by read
+  int surface_history_stride = 0;  ///< filled by read
+  std::string deck_yaml;           ///< the resolved deck, for reference
   std::string version;
+  /// Bonds made at installation, in all and per damage region (absent: -1 and empty).
+  std::int64_t bonds_initial = -1;
+  std::vector<std::int64_t> region_bonds_initial;
 };
 
 /// This rank's block of a field on a structured grid of dims cells: cells lo .. lo + n - 1

@@ -6,6 +6,7 @@
 //   OUT/vtk/particles.pvd, OUT/vtk/particles_<step>.pvtp, OUT/vtk/particles_<step>_<rank>.vtp
 //   OUT/vtk/surfaces.pvd,  OUT/vtk/surfaces_<step>.vtp
 //   OUT/vtk/fluid.pvd,     OUT/vtk/fluid_<step>.pvti,     OUT/vtk/fluid_<step>_<rank>.vti
+//   OUT/vtk/cracks.pvd,    OUT/vtk/cracks_<step>.vtp (bond breaks so far, rank 0)
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -39,6 +40,12 @@ struct CellGridPiece {
   std::vector<std::pair<std::string, std::vector<double>>> fields;
 };
 
+/// Points with named scalar arrays (the crack events of a bonded run), for output.
+struct PointCloud {
+  std::vector<Vec3> points;
+  std::vector<std::pair<std::string, std::vector<double>>> fields;  ///< one value per point
+};
+
 class VtkOutput {
  public:
   VtkOutput() = default;
@@ -56,6 +63,9 @@ class VtkOutput {
   /// summary) and adds the step to fluid.pvd. Grid geometry and field names are taken from
   /// rank 0.
   void write_cells(std::int64_t step, double time, const CellGridPiece& piece);
+  /// Rank 0 writes (others return): the points as vertices with their fields as point
+  /// data, and adds the step to cracks.pvd.
+  void write_cracks(std::int64_t step, double time, const PointCloud& cracks);
 
  private:
   Comm comm_;

@@ -13,6 +13,11 @@ double verlet_first_half(ParticleStore& p, double dt, const Vec3& gravity);
 /// Second half step: kick with the new forces.
 void verlet_second_half(ParticleStore& p, double dt, const Vec3& gravity);
 
+/// Cundall local damping (PFC, Yade NewtonIntegrator.damping): each component of the
+/// unbalanced force f + m g and of the torque loses alpha times its magnitude against
+/// the sign of the matching (half-step) velocity component. Owned, non-fixed particles.
+void apply_local_damping(ParticleStore& p, double alpha, const Vec3& gravity);
+
 /// Kinetic energy (translational + rotational) of the owned particles.
 double kinetic_energy(const ParticleStore& p);
 

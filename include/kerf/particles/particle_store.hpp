@@ -62,7 +62,9 @@ class ParticleStore {
   /// Pore-water force held between coupling steps: each step adds
   /// fluid_force - fluid_drag * v (the drag acts on the current velocity).
   std::vector<Vec3> fluid_force;
-  std::vector<double> fluid_drag;  ///< drag coefficient c [kg/s]
+  std::vector<double> fluid_drag;           ///< drag coefficient c [kg/s]
+  std::vector<std::int32_t> bonds_initial;  ///< bonds made with this particle at installation
+  std::vector<std::int32_t> bonds;          ///< intact bonds now (filled for output)
 
   template <class Visitor>
   void for_each_field(Visitor&& visit) {
@@ -82,6 +84,8 @@ class ParticleStore {
     visit(FieldInfo{"image", kGhostBuild}, image);
     visit(FieldInfo{"fluid_force", kMigrate | kCheckpoint | kOptional | kOutput}, fluid_force);
     visit(FieldInfo{"fluid_drag", kMigrate | kCheckpoint | kOptional}, fluid_drag);
+    visit(FieldInfo{"bonds_initial", kMigrate | kCheckpoint | kOptional | kOutput}, bonds_initial);
+    visit(FieldInfo{"bonds", kOutput}, bonds);
   }
 
   std::size_t size() const { return gid.size(); }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "kerf/contact/bond_forces.hpp"
 #include "kerf/contact/contact_models.hpp"
 #include "kerf/contact/material.hpp"
 #include "kerf/contact/pair_coeffs.hpp"
@@ -74,6 +75,27 @@ struct FluidState {
   std::vector<Vec3> surface_water_force;  ///< per surface, after the last exchange (tools only)
 };
 
+/// A box whose bond damage series.csv reports (bonds.damage_regions).
+struct DamageRegion {
+  std::string name;
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  std::int64_t initial = 0;  ///< bonds with their centre inside at installation
+};
+
+/// Bonds of a run: the model, where their state sits in a pair's history line, the counts
+/// damage is measured against, and this rank's breaks not yet written.
+struct BondRun {
+  BondModel model;
+  int offset = 0;                ///< first bond double in a pair's history line
+  bool install_pending = false;  ///< make the bonds at the start (not on restart)
+  double max_gap = 0.0;          ///< a bond stretched past this gap breaks [m]
+  std::int64_t initial = 0;      ///< bonds made at installation (all ranks)
+  std::vector<DamageRegion> regions;
+  double local_bonds = 0.0;        ///< this rank's intact bonds after the last step
+  std::vector<CrackEvent> events;  ///< breaks recorded on this rank, not yet written
+  std::int64_t broken_since_output = 0;
+};
+
 struct Simulation {
   Comm comm;
   std::string name;
@@ -116,6 +138,10 @@ struct Simulation {
   GuardLimits guards;
   BalanceControl balance;
   FluidState fluid;
+  BondRun bonds;
+  /// Cundall local damping coefficient (0: none): each force and torque component loses
+  /// alpha |F| against the sign of its velocity (quasi-static lab tests).
+  double local_damping = 0.0;
 
   double dt() const { return time_step.dt; }
 };

@@ -1,0 +1,91 @@
+#pragma once
+// The bonded-particle model of a run (rock; ../shared/PHYSICS.md section 2): which
+// particle materials bond, the bond properties of the intact rock and of each joint set,
+// and where a bond's state sits in its pair's history line.
+//
+// Bonds are made once, at installation, between listed pairs whose gap is at most
+// gap_ratio (r_a + r_b). Each bond then lives in its pair's history, after the contact
+// law's part, so it travels with the pair through list rebuilds, migration and
+// checkpoints like any contact history, and is evaluated by every rank that holds the
+// pair with the same operations (rank-count-independent bits). A broken bond's state is
+// cleared: the pair is an ordinary frictional contact from then on.
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "kerf/contact/parallel_bond.hpp"
+#include "kerf/core/vec3.hpp"
+
+namespace kerf {
+
+enum class BondType { Parallel, Contact };
+
+/// Properties of one set of bonds (the intact rock, or the bonds crossing a joint set).
+struct BondProperties {
+  double radius_multiplier = 1.0;               ///< lambda: bond radius = lambda min(r_a, r_b)
+  double modulus = 0.0;                         ///< Ebar_c [Pa]: kn = Ebar_c / (r_a + r_b)
+  double stiffness_ratio = 1.0;                 ///< kn / ks
+  double tensile_mean = 0.0, tensile_sd = 0.0;  ///< sigma_c [Pa]
+  double shear_mean = 0.0, shear_sd = 0.0;      ///< tau_c [Pa]
+};
+
+/// Parallel planes n . (x - origin) = k spacing, k = 0 .. count-1.
+struct JointSet {
+  std::string name;
+  Vec3 normal = Vec3::UnitZ();  ///< unit
+  Vec3 origin = Vec3::Zero();
+  double spacing = 0.0;
+  int count = 1;
+  BondProperties properties;
+};
+
+/// Offsets of the bond state inside a pair's history line (after the contact law's part).
+struct BondSlot {
+  static constexpr int kState = 0;                ///< 1: intact bond; 0: none (never made, or broken)
+  static constexpr int kSet = 1;                  ///< 0: intact rock; k >= 1: joint set k-1
+  static constexpr int kTensile = 2, kShear = 3;  ///< this bond's sampled strengths [Pa]
+  static constexpr int kNormal = 4;               ///< 3: unit normal from b to a
+  static constexpr int kNormalForce = 7;          ///< F_n, positive in tension
+  static constexpr int kShearForce = 8;           ///< 3
+  static constexpr int kTwist = 11;
+  static constexpr int kBend = 12;     ///< 3
+  static constexpr int kRegions = 15;  ///< bit k: the centre was in damage region k when made
+  static constexpr int kSize = 16;
+  static constexpr int kMaxRegions = 52;  ///< bits a double holds exactly
+};
+
+struct BondModel {
+  bool enabled = false;
+  BondType type = BondType::Parallel;
+  double gap_ratio = 0.0;
+  std::vector<std::uint8_t> bondable;  ///< per material id
+  BondProperties intact;
+  std::vector<JointSet> joints;
+  std::uint64_t seed = 1;
+
+  const BondProperties& properties(int set) const {
+    return set == 0 ? intact : joints[static_cast<std::size_t>(set - 1)].properties;
+  }
+  /// 0, or 1 + the first joint set one of whose planes separates the two centres.
+  int set_of(const Vec3& xa, const Vec3& xb) const;
+  /// Strengths of the bond between gids a < b: normal deviates from a hash of (seed, a,
+  /// b), so a bond gets the same strength on any rank count and in any order of making.
+  /// Truncated at 3 standard deviations and floored at 1e-3 of the mean.
+  void sample_strengths(int set, std::int64_t a, std::int64_t b, double& tensile, double& shear) const;
+  /// The law's parameters of a bond of set `set` between radii ra, rb (strengths apart).
+  ParallelBondParams params(int set, double ra, double rb) const {
+    const BondProperties& pr = properties(set);
+    ParallelBondParams out;
+    out.radius = pr.radius_multiplier * std::min(ra, rb);
+    out.normal_stiffness = pr.modulus / (ra + rb);
+    out.shear_stiffness = out.normal_stiffness / pr.stiffness_ratio;
+    out.moments = type == BondType::Parallel;
+    return out;
+  }
+  /// Largest normal stiffness kn Abar of a bond between two particles of radius r (for
+  /// the critical time step).
+  double max_axial_stiffness(double r) const;
+};
+
+}  // namespace kerf

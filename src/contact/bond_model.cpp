@@ -1,0 +1,63 @@
+#include "kerf/contact/bond_model.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace kerf {
+
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+/// Uniform in (0, 1] from 53 bits.
+double unit_open(std::uint64_t bits) { return (static_cast<double>(bits >> 11) + 1.0) * 0x1.0p-53; }
+
+double truncated(double mean, double sd, double z) {
+  z = std::clamp(z, -3.0, 3.0);
+  return std::max(mean + sd * z, 1e-3 * mean);
+}
+
+}  // namespace
+
+int BondModel::set_of(const Vec3& xa, const Vec3& xb) const {
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    const JointSet& j = joints[k];
+    const double da = j.normal.dot(xa - j.origin) / j.spacing;
+    const double db = j.normal.dot(xb - j.origin) / j.spacing;
+    // Plane m lies between the centres if floor() of their plane coordinates differ;
+    // only planes 0 .. count-1 exist.
+    const double lo = std::min(da, db), hi = std::max(da, db);
+    const double first = std::ceil(lo);
+    if (first <= hi && first <= static_cast<double>(j.count - 1) && std::floor(hi) >= 0.0)
+      return static_cast<int>(k) + 1;
+  }
+  return 0;
+}
+
+void BondModel::sample_strengths(int set, std::int64_t a, std::int64_t b, double& tensile,
+                                 double& shear) const {
+  const BondProperties& pr = properties(set);
+  std::uint64_t h = splitmix64(seed ^ splitmix64(static_cast<std::uint64_t>(a)));
+  h = splitmix64(h ^ static_cast<std::uint64_t>(b));
+  const double u1 = unit_open(splitmix64(h + 1)), u2 = unit_open(splitmix64(h + 2));
+  // Box-Muller: two independent standard normal deviates.
+  const double rad = std::sqrt(-2.0 * std::log(u1)), ang = 2.0 * std::numbers::pi * u2;
+  tensile = truncated(pr.tensile_mean, pr.tensile_sd, rad * std::cos(ang));
+  shear = truncated(pr.shear_mean, pr.shear_sd, rad * std::sin(ang));
+}
+
+double BondModel::max_axial_stiffness(double r) const {
+  double k = 0.0;
+  for (int s = 0; s <= static_cast<int>(joints.size()); ++s) {
+    const ParallelBondParams pb = params(s, r, r);
+    k = std::max(k, pb.normal_stiffness * pb.area());
+  }
+  return k;
+}
+
+}  // namespace kerf
