@@ -311,14 +311,15 @@ void Engine::compute_forces() {
     std::fill(p.torque.begin(), p.torque.end(), Vec3::Zero());
     dispatch_contact_model(s.model, [&](auto law) {
       using Law = decltype(law);
-      pair_stats_ = compute_pair_forces<Law>(p, s.pair_list, s.pairs, s.box, s.dt());
+      pair_stats_ = compute_pair_forces<Law>(p, s.pair_list, s.pairs, s.box, s.dt(), s.contact_history);
     });
   }
   {
     ScopedPhase ph(timers_, Phase::Walls);
     dispatch_contact_model(s.model, [&](auto law) {
       using Law = decltype(law);
-      surface_stats_ = compute_surface_forces<Law>(p, s.surfaces, s.surface_lists, s.pairs, s.dt());
+      surface_stats_ =
+          compute_surface_forces<Law>(p, s.surfaces, s.surface_lists, s.pairs, s.dt(), s.contact_history);
     });
   }
   last_overlap_ratio_ = std::max(pair_stats_.max_overlap_ratio, surface_stats_.max_overlap_ratio);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace kerf {
 
@@ -31,7 +32,26 @@ PairCoeffs mix(const Material& a, const Material& b) {
   c.friction = std::min(a.friction, b.friction);
   c.kn = harmonic(a.normal_stiffness, b.normal_stiffness);
   c.kt = harmonic(tangential_stiffness(a), tangential_stiffness(b));
+  c.cohesion = std::sqrt(a.cohesion * b.cohesion);
+  c.rolling_friction = 0.5 * (a.rolling_friction + b.rolling_friction);
   return c;
+}
+
+/// Particle of material a on a wall or tool of material s.
+PairCoeffs mix_surface(const Material& a, const Material& s) {
+  PairCoeffs c = mix(a, s);
+  c.cohesion = a.adhesion;
+  c.rolling_friction = a.rolling_friction;
+  return c;
+}
+
+void apply(const PairOverride& o, PairCoeffs& c) {
+  if (o.restitution) c.restitution = *o.restitution;
+  if (o.friction) c.friction = *o.friction;
+  if (o.normal_stiffness) c.kn = *o.normal_stiffness;
+  if (o.tangential_stiffness) c.kt = *o.tangential_stiffness;
+  if (o.cohesion) c.cohesion = *o.cohesion;
+  if (o.rolling_friction) c.rolling_friction = *o.rolling_friction;
 }
 
 void finish(PairCoeffs& c) {
@@ -39,25 +59,31 @@ void finish(PairCoeffs& c) {
   c.damp_hertz = -2.0 * std::sqrt(5.0 / 6.0) * c.beta;
   c.sqrt_st_over_sn = c.e_star > 0.0 ? std::sqrt(4.0 * c.g_star / c.e_star) : 0.0;
   c.zeta = -c.beta;
+  c.cohesion_pi = std::numbers::pi * c.cohesion;
+  c.rolling_stiffness = 2.25 * c.rolling_friction * c.rolling_friction;
 }
 
 }  // namespace
 
 PairTable::PairTable(const MaterialTable& materials, const std::vector<PairOverride>& overrides)
-    : n_(materials.size()), table_(static_cast<std::size_t>(n_ * n_)) {
+    : n_(materials.size()), table_(static_cast<std::size_t>(n_ * n_)), surface_(table_.size()) {
   for (int a = 0; a < n_; ++a)
-    for (int b = 0; b < n_; ++b)
-      table_[static_cast<std::size_t>(a * n_ + b)] = mix(materials[a], materials[b]);
-  for (const auto& o : overrides) {
-    for (auto [a, b] : {std::pair{o.material_a, o.material_b}, std::pair{o.material_b, o.material_a}}) {
-      PairCoeffs& c = table_[static_cast<std::size_t>(a * n_ + b)];
-      if (o.restitution) c.restitution = *o.restitution;
-      if (o.friction) c.friction = *o.friction;
-      if (o.normal_stiffness) c.kn = *o.normal_stiffness;
-      if (o.tangential_stiffness) c.kt = *o.tangential_stiffness;
+    for (int b = 0; b < n_; ++b) {
+      const auto k = static_cast<std::size_t>(a * n_ + b);
+      table_[k] = mix(materials[a], materials[b]);
+      surface_[k] = mix_surface(materials[a], materials[b]);
     }
-  }
-  for (auto& c : table_) finish(c);
+  for (const auto& o : overrides)
+    for (auto [a, b] : {std::pair{o.material_a, o.material_b}, std::pair{o.material_b, o.material_a}}) {
+      apply(o, table_[static_cast<std::size_t>(a * n_ + b)]);
+      apply(o, surface_[static_cast<std::size_t>(a * n_ + b)]);
+    }
+  for (auto* t : {&table_, &surface_})
+    for (auto& c : *t) {
+      finish(c);
+      cohesive_ = cohesive_ || c.cohesion > 0.0;
+      rolling_ = rolling_ || c.rolling_friction > 0.0;
+    }
 }
 
 }  // namespace kerf

@@ -9,3 +9,4 @@ kerf_gtest(test_contact_batch SOURCES test_contact_batch.cpp DEPENDS kerf_contac
 kerf_gtest(test_permeability SOURCES test_permeability.cpp DEPENDS kerf_core)
 kerf_gtest(test_pore_regime SOURCES test_pore_regime.cpp DEPENDS kerf_core)
 kerf_gtest(test_parallel_bond SOURCES test_parallel_bond.cpp DEPENDS kerf_contact)
+kerf_gtest(test_cohesion_rolling SOURCES test_cohesion_rolling.cpp DEPENDS kerf_geometry)

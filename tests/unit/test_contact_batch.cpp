@@ -14,8 +14,9 @@ namespace {
 
 PairTable mixed_table() {
   MaterialTable m;
-  Material sand{"sand", 2650, 5e7, 0.3, 0.3, 0.5, 1e4, 0.0};
-  Material steel{"steel", 7850, 2e9, 0.28, 0.6, 0.4, 3e4, 1e4};
+  // Cohesion and rolling friction are read only by the kernels with those features.
+  Material sand{"sand", 2650, 5e7, 0.3, 0.3, 0.5, 1e4, 0.0, 2e4, 1e4, 0.3};
+  Material steel{"steel", 7850, 2e9, 0.28, 0.6, 0.4, 3e4, 1e4, 0.0, 0.0, 0.1};
   m.add(sand);
   m.add(steel);
   return PairTable(m, {});
@@ -23,7 +24,7 @@ PairTable mixed_table() {
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-template <class Law>
+template <class Law, ContactFeatures F = ContactFeatures{}>
 void check_lanes_match_single() {
   const PairTable table = mixed_table();
   std::mt19937_64 rng(42);
@@ -32,7 +33,8 @@ void check_lanes_match_single() {
   ContactBatch<W> b;
   ContactKinematics kin[W];
   int pair[W][2];
-  double hist[W][3];
+  constexpr int kHist = Law::kHistorySize + kRollingHistory;
+  double hist[W][kHist];
   b.n = W;
   for (int l = 0; l < W; ++l) {
     kin[l].n = Vec3(u(rng), u(rng), u(rng)).normalized();
@@ -41,6 +43,8 @@ void check_lanes_match_single() {
     kin[l].m_eff = 3e-6 * (1.5 + u(rng));
     // Large tangential velocities in some lanes, so both sticking and sliding occur.
     kin[l].v_rel = Vec3(u(rng), u(rng), u(rng)) * (l % 3 == 0 ? 5.0 : 0.01);
+    // Fast spins in other lanes, so the rolling torque both saturates and does not.
+    kin[l].omega_rel = Vec3(u(rng), u(rng), u(rng)) * (l % 4 == 1 ? 1e5 : 1.0);
     pair[l][0] = l % 2;
     pair[l][1] = (l / 2) % 2;
     for (double& h : hist[l]) h = 1e-7 * u(rng);
@@ -54,31 +58,63 @@ void check_lanes_match_single() {
     b.vy[l] = kin[l].v_rel.y();
     b.vz[l] = kin[l].v_rel.z();
     b.set_coeffs(l, table(pair[l][0], pair[l][1]));
+    b.template set_features<F>(l, table(pair[l][0], pair[l][1]), hist[l] + Law::kHistorySize);
+    b.wx[l] = kin[l].omega_rel.x();
+    b.wy[l] = kin[l].omega_rel.y();
+    b.wz[l] = kin[l].omega_rel.z();
     b.hx[l] = hist[l][0];
     b.hy[l] = hist[l][1];
     b.hz[l] = hist[l][2];
   }
-  Law::compute_batch(b, 1e-6);
-  int sliding = 0;
+  Law::template compute_batch<F>(b, 1e-6);
+  int sliding = 0, rolling = 0;
   for (int l = 0; l < W; ++l) {
-    double h[3] = {hist[l][0], hist[l][1], hist[l][2]};
-    const ContactForce one = Law::compute(table(pair[l][0], pair[l][1]), kin[l], 1e-6, h);
+    double h[kHist];
+    std::memcpy(h, hist[l], sizeof h);
+    const ContactForce one = Law::template compute<F>(table(pair[l][0], pair[l][1]), kin[l], 1e-6, h);
     EXPECT_TRUE(same_bits(one.normal, b.fn[l])) << "lane " << l;
     EXPECT_TRUE(same_bits(one.tangential.x(), b.tx[l])) << "lane " << l;
     EXPECT_TRUE(same_bits(one.tangential.y(), b.ty[l])) << "lane " << l;
     EXPECT_TRUE(same_bits(one.tangential.z(), b.tz[l])) << "lane " << l;
     EXPECT_TRUE(same_bits(h[0], b.hx[l]) && same_bits(h[1], b.hy[l]) && same_bits(h[2], b.hz[l]))
         << "lane " << l;
-    const double cap = table(pair[l][0], pair[l][1]).friction * std::abs(one.normal);
-    if (std::abs(one.tangential.norm() - cap) < 1e-12 * cap) ++sliding;
+    if constexpr (F.rolling) {
+      EXPECT_TRUE(same_bits(one.rolling.x(), b.rx[l]) && same_bits(one.rolling.y(), b.ry[l]) &&
+                  same_bits(one.rolling.z(), b.rz[l]))
+          << "lane " << l;
+      EXPECT_TRUE(same_bits(h[3], b.rx[l]) && same_bits(h[4], b.ry[l]) && same_bits(h[5], b.rz[l]));
+      // The cap uses the law's force without cohesion.
+      const PairCoeffs& c = table(pair[l][0], pair[l][1]);
+      const double law_fn = std::abs(one.normal + c.cohesion_pi * kin[l].r_eff * kin[l].overlap);
+      const double cap = c.rolling_friction * kin[l].r_eff * law_fn;
+      if (std::abs(one.rolling.norm() - cap) < 1e-9 * cap) ++rolling;
+    }
+    const double fn_law =
+        F.cohesion ? one.normal + table(pair[l][0], pair[l][1]).cohesion_pi * kin[l].r_eff * kin[l].overlap
+                   : one.normal;
+    const double cap = table(pair[l][0], pair[l][1]).friction * std::abs(fn_law);
+    if (std::abs(one.tangential.norm() - cap) < 1e-9 * cap) ++sliding;
   }
-  // The sample must exercise both branches of the Coulomb cap.
+  // The sample must exercise both branches of the Coulomb cap (and the rolling cap).
   EXPECT_GT(sliding, 0);
   EXPECT_LT(sliding, W);
+  if constexpr (F.rolling) {
+    EXPECT_GT(rolling, 0);
+    EXPECT_LT(rolling, W);
+  }
 }
 
 TEST(ContactBatch, HertzMindlinLanesMatchOneContact) { check_lanes_match_single<HertzMindlin>(); }
 TEST(ContactBatch, LinearSpringLanesMatchOneContact) { check_lanes_match_single<LinearSpring>(); }
+TEST(ContactBatch, HertzMindlinWithCohesionAndRollingLanesMatchOneContact) {
+  check_lanes_match_single<HertzMindlin, ContactFeatures{true, true}>();
+}
+TEST(ContactBatch, LinearSpringWithCohesionAndRollingLanesMatchOneContact) {
+  check_lanes_match_single<LinearSpring, ContactFeatures{true, true}>();
+}
+TEST(ContactBatch, HertzMindlinWithRollingLanesMatchOneContact) {
+  check_lanes_match_single<HertzMindlin, ContactFeatures{false, true}>();
+}
 
 }  // namespace
 }  // namespace kerf

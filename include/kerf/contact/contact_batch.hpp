@@ -11,6 +11,30 @@ namespace kerf {
 
 inline constexpr int kContactLanes = 16;
 
+/// Optional parts of a contact law, chosen per run so that a run without them executes
+/// exactly the plain law (the benchmark's hot path). Cohesion adds no history; rolling
+/// resistance adds kRollingHistory doubles (the rolling torque) after the law's own.
+struct ContactFeatures {
+  bool cohesion = false;
+  bool rolling = false;
+};
+inline constexpr int kRollingHistory = 3;
+
+template <ContactFeatures F>
+struct FeatureTag {
+  static constexpr ContactFeatures value = F;
+};
+
+/// Calls fn(FeatureTag<F>{}) with the compile-time features equal to f.
+template <class Fn>
+decltype(auto) dispatch_features(ContactFeatures f, Fn&& fn) {
+  if (f.rolling)
+    return f.cohesion ? fn(FeatureTag<ContactFeatures{true, true}>{})
+                      : fn(FeatureTag<ContactFeatures{false, true}>{});
+  return f.cohesion ? fn(FeatureTag<ContactFeatures{true, false}>{})
+                    : fn(FeatureTag<ContactFeatures{false, false}>{});
+}
+
 template <int W>
 struct ContactBatch {
   static constexpr int kWidth = W;
@@ -22,8 +46,13 @@ struct ContactBatch {
   // Coefficients of each lane's material pair (the fields the laws read).
   alignas(64) double e_star[W], g_star[W], damp_hertz[W], sqrt_st_over_sn[W];
   alignas(64) double kn[W], kt[W], zeta[W], friction[W];
+  // Only read with ContactFeatures::cohesion / ::rolling.
+  alignas(64) double cohesion_pi[W], rolling_friction[W], rolling_stiffness[W];
+  alignas(64) double wx[W], wy[W], wz[W];  ///< angular velocity of a minus that of b
   // Tangential spring history, read and updated.
   alignas(64) double hx[W], hy[W], hz[W];
+  // Rolling torque on a (history and result), read and updated with ::rolling.
+  alignas(64) double rx[W], ry[W], rz[W];
   // Result: normal force magnitude and tangential force on a.
   alignas(64) double fn[W], tx[W], ty[W], tz[W];
 
@@ -36,6 +65,19 @@ struct ContactBatch {
     kt[l] = c.kt;
     zeta[l] = c.zeta;
     friction[l] = c.friction;
+  }
+
+  /// The coefficients and state of the optional parts; rolling history h (3 doubles).
+  template <ContactFeatures F>
+  void set_features(int l, const PairCoeffs& c, const double* h) {
+    if constexpr (F.cohesion) cohesion_pi[l] = c.cohesion_pi;
+    if constexpr (F.rolling) {
+      rolling_friction[l] = c.rolling_friction;
+      rolling_stiffness[l] = c.rolling_stiffness;
+      rx[l] = h[0];
+      ry[l] = h[1];
+      rz[l] = h[2];
+    }
   }
 };
 

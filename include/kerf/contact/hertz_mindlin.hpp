@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "kerf/contact/contact_features.hpp"
 #include "kerf/contact/contact_kinematics.hpp"
 #include "kerf/contact/material.hpp"
 #include "kerf/contact/one_contact.hpp"
@@ -22,12 +23,15 @@ struct HertzMindlin {
   static constexpr double kMaxDtFraction = 0.3;
   static constexpr const char* kReferenceTimeName = "Rayleigh time";
 
+  /// history: kHistorySize doubles, then kRollingHistory more with F.rolling.
+  template <ContactFeatures F = ContactFeatures{}>
   static ContactForce compute(const PairCoeffs& c, const ContactKinematics& k, double dt, double* history) {
-    return compute_one_contact<HertzMindlin>(c, k, dt, history);
+    return compute_one_contact<HertzMindlin, F>(c, k, dt, history);
   }
 
-  /// Lanes 0..n-1 of b: normal force fn, tangential force and updated history.
-  template <int W>
+  /// Lanes 0..n-1 of b: normal force fn, tangential force and updated history, plus
+  /// the optional parts F (contact_features.hpp).
+  template <ContactFeatures F = ContactFeatures{}, int W>
   static void compute_batch(ContactBatch<W>& b, double dt) {
     for (int l = 0; l < b.n; ++l) {
       const double overlap = b.overlap[l];
@@ -41,7 +45,7 @@ struct HertzMindlin {
       const double damp_t = damp_n * b.sqrt_st_over_sn[l];
       tangential_spring_lane(b, l, b.vx[l] - v_n * nx, b.vy[l] - v_n * ny, b.vz[l] - v_n * nz, k_t, damp_t,
                              b.friction[l] * std::abs(fn), dt);
-      b.fn[l] = fn;
+      apply_contact_features<F>(b, l, fn, s_n, dt);
     }
   }
 

@@ -5,6 +5,7 @@
 // e = exp(-pi zeta / sqrt(1 - zeta^2)) and the contact time pi / (omega sqrt(1 - zeta^2)).
 #include <cmath>
 
+#include "kerf/contact/contact_features.hpp"
 #include "kerf/contact/contact_kinematics.hpp"
 #include "kerf/contact/material.hpp"
 #include "kerf/contact/one_contact.hpp"
@@ -21,12 +22,15 @@ struct LinearSpring {
   static constexpr double kMaxDtFraction = 0.2;
   static constexpr const char* kReferenceTimeName = "sqrt(m/k_n)";
 
+  /// history: kHistorySize doubles, then kRollingHistory more with F.rolling.
+  template <ContactFeatures F = ContactFeatures{}>
   static ContactForce compute(const PairCoeffs& c, const ContactKinematics& k, double dt, double* history) {
-    return compute_one_contact<LinearSpring>(c, k, dt, history);
+    return compute_one_contact<LinearSpring, F>(c, k, dt, history);
   }
 
-  /// Lanes 0..n-1 of b: normal force fn, tangential force and updated history.
-  template <int W>
+  /// Lanes 0..n-1 of b: normal force fn, tangential force and updated history, plus
+  /// the optional parts F (contact_features.hpp).
+  template <ContactFeatures F = ContactFeatures{}, int W>
   static void compute_batch(ContactBatch<W>& b, double dt) {
     for (int l = 0; l < b.n; ++l) {
       const double two_zeta_sqrt_m = 2.0 * b.zeta[l] * std::sqrt(b.m_eff[l]);
@@ -35,7 +39,7 @@ struct LinearSpring {
       const double fn = b.kn[l] * b.overlap[l] - two_zeta_sqrt_m * std::sqrt(b.kn[l]) * v_n;
       tangential_spring_lane(b, l, b.vx[l] - v_n * nx, b.vy[l] - v_n * ny, b.vz[l] - v_n * nz, b.kt[l],
                              two_zeta_sqrt_m * std::sqrt(b.kt[l]), b.friction[l] * std::abs(fn), dt);
-      b.fn[l] = fn;
+      apply_contact_features<F>(b, l, fn, b.kn[l], dt);
     }
   }
 

@@ -12,6 +12,7 @@
 #include "kerf/contact/contact_kinematics.hpp"
 #include "kerf/contact/pair_coeffs.hpp"
 #include "kerf/core/box.hpp"
+#include "kerf/particles/history_records.hpp"
 #include "kerf/particles/pair_list.hpp"
 #include "kerf/particles/particle_store.hpp"
 
@@ -70,16 +71,13 @@ inline void pair_kinematics(PairLanes<W>& q, ContactBatch<W>& b) {
 
 }  // namespace detail
 
-/// Adds contact forces and torques to f and torque of all local particles (ghost
-/// entries receive partial sums that are discarded). Zeroes the contact law's history of
-/// listed pairs that are not in contact.
-///
-/// Pairs in contact are gathered into batches of kContactLanes, evaluated lane-wise
-/// (vectorised), then scattered in list order: each particle still sums its pair forces
-/// in partner-gid order, whatever the batch boundaries (which differ between ranks).
-template <class Law>
-PairForceStats compute_pair_forces(ParticleStore& p, PairList& list, const PairTable& table, const Box& box,
-                                   double dt) {
+/// compute_pair_forces with the optional contact parts F compiled in.
+template <class Law, ContactFeatures F>
+PairForceStats compute_pair_forces_with(ParticleStore& p, PairList& list, const PairTable& table,
+                                        const Box& box, double dt) {
+  // The contact law's part of a pair's history line: the tangential spring, then the
+  // rolling torque with F.rolling. Anything after it (a bond) is not the law's.
+  constexpr int kContactPart = Law::kHistorySize + (F.rolling ? kRollingHistory : 0);
   const Vec3 box_length = box.length();
   constexpr int W = kContactLanes;
   PairForceStats stats;
@@ -113,7 +111,7 @@ PairForceStats compute_pair_forces(ParticleStore& p, PairList& list, const PairT
 
   auto scatter = [&]() {
     detail::pair_kinematics(q, b);
-    Law::compute_batch(b, dt);
+    Law::template compute_batch<F>(b, dt);
     for (int l = 0; l < b.n; ++l) {
       const std::uint32_t i = q.i[l], j = q.j[l];
       if (!row_open || i != row_i) {
@@ -138,6 +136,15 @@ PairForceStats compute_pair_forces(ParticleStore& p, PairList& list, const PairT
       h[0] = b.hx[l];
       h[1] = b.hy[l];
       h[2] = b.hz[l];
+      if constexpr (F.rolling) {
+        const Vec3 mr(b.rx[l], b.ry[l], b.rz[l]);
+        ti += mr;
+        t[j] -= mr;
+        double* r = h + Law::kHistorySize;
+        r[0] = b.rx[l];
+        r[1] = b.ry[l];
+        r[2] = b.rz[l];
+      }
       if (i < n_owned && j < n_owned)
         ++contacts_local;
       else
@@ -177,7 +184,7 @@ PairForceStats compute_pair_forces(ParticleStore& p, PairList& list, const PairT
         // Most separated pairs were separated last step too: leave their (zero)
         // history lines clean rather than write them again. Only the contact law's
         // part: a bond (after it in the line) outlives the touching.
-        if (h[0] != 0.0 || h[1] != 0.0 || h[2] != 0.0) std::fill(h, h + Law::kHistorySize, 0.0);
+        if (!is_zero_history(h, kContactPart)) std::fill(h, h + kContactPart, 0.0);
         continue;
       }
       const int l = b.n++;
@@ -202,7 +209,14 @@ PairForceStats compute_pair_forces(ParticleStore& p, PairList& list, const PairT
       q.i[l] = i;
       q.j[l] = j;
       q.e[l] = e;
-      b.set_coeffs(l, table(mi_id, mat[j]));
+      const PairCoeffs& c = table(mi_id, mat[j]);
+      b.set_coeffs(l, c);
+      b.template set_features<F>(l, c, h + Law::kHistorySize);
+      if constexpr (F.rolling) {
+        b.wx[l] = wi.x() - w[j].x();
+        b.wy[l] = wi.y() - w[j].y();
+        b.wz[l] = wi.z() - w[j].z();
+      }
       b.hx[l] = h[0];
       b.hy[l] = h[1];
       b.hz[l] = h[2];
@@ -223,8 +237,26 @@ PairForceStats compute_pair_forces(ParticleStore& p, PairList& list, const PairT
   return stats;
 }
 
-/// Elastic energy stored in the normal springs of the listed contacts with at least one
-/// owned particle; each pair counted once per rank that holds it as owned-owned.
+/// Adds contact forces and torques to f and torque of all local particles (ghost
+/// entries receive partial sums that are discarded). Zeroes the contact law's history,
+/// the first contact_history doubles of a line, of listed pairs that are not in contact.
+/// contact_history says whether the run carries rolling resistance (Simulation's
+/// contact_history); cohesion is compiled in only where some pair is cohesive.
+///
+/// Pairs in contact are gathered into batches of kContactLanes, evaluated lane-wise
+/// (vectorised), then scattered in list order: each particle still sums its pair forces
+/// in partner-gid order, whatever the batch boundaries (which differ between ranks).
+template <class Law>
+PairForceStats compute_pair_forces(ParticleStore& p, PairList& list, const PairTable& table, const Box& box,
+                                   double dt, int contact_history) {
+  const ContactFeatures features{table.cohesive(), contact_history > Law::kHistorySize};
+  return dispatch_features(features, [&](auto tag) {
+    return compute_pair_forces_with<Law, decltype(tag)::value>(p, list, table, box, dt);
+  });
+}
+
+/// Elastic energy stored in the normal springs (less the cohesive potential) of the listed contacts with at
+/// least one owned particle; each pair counted once per rank that holds it as owned-owned.
 template <class Law>
 double pair_normal_energy(const ParticleStore& p, const PairList& list, const PairTable& table,
                           const Vec3& box_length) {
@@ -240,7 +272,9 @@ double pair_normal_energy(const ParticleStore& p, const PairList& list, const Pa
       // Owned-ghost pairs are shared by two ranks: count half on each.
       const double share = (i < p.n_owned() && j < p.n_owned()) ? 1.0 : 0.5;
       const double r_eff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
-      e += share * Law::normal_energy(table(p.material[i], p.material[j]), r_eff, overlap);
+      const PairCoeffs& c = table(p.material[i], p.material[j]);
+      // The cohesive force -cohesion_pi R* delta has the potential -cohesion_pi R* delta^2 / 2.
+      e += share * (Law::normal_energy(c, r_eff, overlap) - 0.5 * c.cohesion_pi * r_eff * overlap * overlap);
     }
   }
   return e;

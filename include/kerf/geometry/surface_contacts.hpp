@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "kerf/contact/contact_batch.hpp"
 #include "kerf/contact/contact_kinematics.hpp"
 #include "kerf/contact/pair_coeffs.hpp"
 #include "kerf/geometry/surface.hpp"
@@ -33,9 +34,11 @@ struct SurfaceForceStats {
   int worst_surface = -1;
 };
 
-template <class Law>
-SurfaceForceStats compute_surface_forces(ParticleStore& p, SurfaceSet& surfaces,
-                                         std::vector<SurfaceList>& lists, const PairTable& table, double dt) {
+/// compute_surface_forces with the optional contact parts F compiled in.
+template <class Law, ContactFeatures F>
+SurfaceForceStats compute_surface_forces_with(ParticleStore& p, SurfaceSet& surfaces,
+                                              std::vector<SurfaceList>& lists, const PairTable& table,
+                                              double dt) {
   SurfaceForceStats stats;
   for (std::size_t s = 0; s < surfaces.size(); ++s) {
     Surface& surf = *surfaces[s];
@@ -61,12 +64,19 @@ SurfaceForceStats compute_surface_forces(ParticleStore& p, SurfaceSet& surfaces,
       kin.m_eff = p.mass[i];
       const double c = r - 0.5 * kin.overlap;
       kin.v_rel = p.v[i] - (c * p.omega[i]).cross(normal) - surf.velocity_at(point);
-      const ContactForce cf = Law::compute(table(p.material[i], smat), kin, dt, h);
+      // Walls and tools do not rotate.
+      if constexpr (F.rolling) kin.omega_rel = p.omega[i];
+      const ContactForce cf = Law::template compute<F>(table.surface(p.material[i], smat), kin, dt, h);
       const Vec3 force = cf.normal * normal + cf.tangential;
       p.f[i] += force;
-      p.torque[i] += c * (-normal).cross(cf.tangential);
       surf.step_force -= force;
-      surf.step_torque -= (point - ref).cross(force);
+      if constexpr (F.rolling) {
+        p.torque[i] += c * (-normal).cross(cf.tangential) + cf.rolling;
+        surf.step_torque -= (point - ref).cross(force) + cf.rolling;
+      } else {
+        p.torque[i] += c * (-normal).cross(cf.tangential);
+        surf.step_torque -= (point - ref).cross(force);
+      }
       ++stats.contacts;
       const double ratio = kin.overlap / r;
       if (ratio > stats.max_overlap_ratio) {
@@ -77,6 +87,18 @@ SurfaceForceStats compute_surface_forces(ParticleStore& p, SurfaceSet& surfaces,
     }
   }
   return stats;
+}
+
+/// Forces of the particle-surface contacts (PairTable::surface coefficients).
+/// contact_history (= each list's stride) says whether rolling resistance is carried.
+template <class Law>
+SurfaceForceStats compute_surface_forces(ParticleStore& p, SurfaceSet& surfaces,
+                                         std::vector<SurfaceList>& lists, const PairTable& table, double dt,
+                                         int contact_history) {
+  const ContactFeatures features{table.cohesive(), contact_history > Law::kHistorySize};
+  return dispatch_features(features, [&](auto tag) {
+    return compute_surface_forces_with<Law, decltype(tag)::value>(p, surfaces, lists, table, dt);
+  });
 }
 
 }  // namespace kerf
