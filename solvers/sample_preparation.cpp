@@ -161,6 +161,10 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
     for (int m = 0; m < sim.materials.size(); ++m) {
       Material copy = sim.materials[m];
       copy.friction = gen.real("growth_friction");
+      // Grains that stick or resist rolling would not pack: they get both back at settling.
+      copy.cohesion = 0.0;
+      copy.adhesion = 0.0;
+      copy.rolling_friction = 0.0;
       smooth.add(copy);
     }
     sim.pairs = PairTable(smooth, {});

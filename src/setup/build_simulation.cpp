@@ -44,6 +44,9 @@ void configure_materials(const DeckView& root, Simulation& sim) {
     mat.friction = m.real("friction");
     mat.normal_stiffness = m.real("normal_stiffness");
     mat.tangential_stiffness = m.real("tangential_stiffness");
+    mat.cohesion = m.real("cohesion");
+    mat.adhesion = m.real("adhesion");
+    mat.rolling_friction = m.real("rolling_friction");
     if (sim.model == ContactModel::HertzMindlin && !(mat.youngs_modulus > 0.0))
       throw InputError(m.key_path("youngs_modulus"),
                        "contact.model hertz_mindlin needs youngs_modulus > 0 [Pa]");
@@ -68,6 +71,8 @@ void configure_materials(const DeckView& root, Simulation& sim) {
     if (pair.has("friction")) o.friction = pair.real("friction");
     if (pair.has("normal_stiffness")) o.normal_stiffness = pair.real("normal_stiffness");
     if (pair.has("tangential_stiffness")) o.tangential_stiffness = pair.real("tangential_stiffness");
+    if (pair.has("cohesion")) o.cohesion = pair.real("cohesion");
+    if (pair.has("rolling_friction")) o.rolling_friction = pair.real("rolling_friction");
     overrides.push_back(o);
   }
   sim.pairs = PairTable(sim.materials, overrides);
@@ -163,12 +168,15 @@ void configure_simulation(const Deck& deck, const Comm& comm, Simulation& sim) {
 
   const DeckView contact = root.sub("contact");
   sim.model = contact_model_from_name(contact.str("model"));
-  sim.contact_history =
-      dispatch_contact_model(sim.model, [](auto law) { return decltype(law)::kHistorySize; });
-  sim.pair_history_stride = sim.contact_history;
   sim.skin = contact.real("skin");
 
   configure_materials(root, sim);
+  // The rolling torque is history only where some contact resists rolling, so that runs
+  // without it keep the plain law's history and speed.
+  sim.contact_history =
+      dispatch_contact_model(sim.model, [](auto law) { return decltype(law)::kHistorySize; }) +
+      (sim.pairs.rolling() ? kRollingHistory : 0);
+  sim.pair_history_stride = sim.contact_history;
   configure_walls(root, sim);
   configure_tools(root, sim);
   (void)material_id(sim, root.sub("particles"), "material");

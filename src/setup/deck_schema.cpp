@@ -97,6 +97,25 @@ void declare_materials(Section& root) {
       .default_("0")
       .non_negative()
       .doc_("linear law: tangential spring stiffness; 0 = 2/7 of normal_stiffness");
+  m.param("cohesion", Type::Real)
+      .unit_("Pa")
+      .default_("0")
+      .non_negative()
+      .doc_(
+          "cohesion energy density k_c with other particles: attractive normal force k_c pi R* delta "
+          "while touching, recoverable (clay); pairs mix as sqrt(k_c,i k_c,j)");
+  m.param("adhesion", Type::Real)
+      .unit_("Pa")
+      .default_("0")
+      .non_negative()
+      .doc_("k_c of a particle of this material on a wall or tool (the surface's value is not used)");
+  m.param("rolling_friction", Type::Real)
+      .unit_("-")
+      .default_("0")
+      .non_negative()
+      .doc_(
+          "rolling resistance mu_r (Ai et al. elastic-plastic spring, torque cap mu_r R* |F_n|); pairs "
+          "use the mean, a particle on a wall or tool its own value");
 }
 
 void declare_contact(Section& root) {
@@ -118,6 +137,11 @@ void declare_contact(Section& root) {
   pair.param("friction", Type::Real).unit_("-").non_negative().doc_("friction coefficient");
   pair.param("normal_stiffness", Type::Real).unit_("N/m").positive().doc_("linear law k_n");
   pair.param("tangential_stiffness", Type::Real).unit_("N/m").positive().doc_("linear law k_t");
+  pair.param("cohesion", Type::Real)
+      .unit_("Pa")
+      .non_negative()
+      .doc_("cohesion k_c of any contact of the two materials (particle-particle and particle-surface)");
+  pair.param("rolling_friction", Type::Real).unit_("-").non_negative().doc_("rolling resistance mu_r");
 }
 
 void declare_particles(Section& root) {
