@@ -30,6 +30,25 @@ foreach(np 2 3 4)
     ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
 endforeach()
 
+# The same scene with cohesion, adhesion and rolling resistance (the optional contact
+# parts and the 3 more history doubles of the rolling torque): bit-identical on 1 and 3
+# ranks, and a restart from step 1000 on 2 ranks continues it bit-exactly.
+set(CONTACT_FEATURES --set materials.grain.cohesion=2e4 --set materials.grain.adhesion=1e4
+    --set materials.grain.rolling_friction=0.2)
+add_test(NAME decomposition_cohesion_rolling_np1
+  COMMAND ${SUPPORT}/run_compare.sh 1 ${WORK}/features_np1 - $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/gas_cut.yaml
+          ${CONTACT_FEATURES})
+set_tests_properties(decomposition_cohesion_rolling_np1 PROPERTIES LABELS mpi FIXTURES_SETUP features
+  ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+add_test(NAME decomposition_cohesion_rolling_np3
+  COMMAND ${SUPPORT}/run_compare.sh 3 ${WORK}/features_np3 ${WORK}/features_np1/checkpoint/ckpt_000000002000.h5
+          $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/gas_cut.yaml ${CONTACT_FEATURES})
+add_test(NAME restart_cohesion_rolling_np2
+  COMMAND ${SUPPORT}/restart_check.sh 2 ${WORK}/features_np1 ${WORK}/features_restart_np2 1000
+          $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/gas_cut.yaml ${CONTACT_FEATURES})
+set_tests_properties(decomposition_cohesion_rolling_np3 restart_cohesion_rolling_np2 PROPERTIES LABELS mpi
+  FIXTURES_REQUIRED features PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+
 # Restart: an uninterrupted 2-rank run with checkpoints every 1000 steps and VTK output;
 # restarts from step 1000 on 2 ranks (same count) and on 3 and 1 (N -> M) must give the
 # same bits, the same series.csv and the same .pvd files.

@@ -1,6 +1,7 @@
 // compare_states A.h5 B.h5: exit 0 if both checkpoints hold the same particles (by global
 // id) with bit-identical positions, velocities, spins, forces and torques, and the same
 // contact history (and pore pressure); otherwise print the first differences and exit 1.
+#include <hdf5.h>
 #include <mpi.h>
 
 #include <algorithm>
@@ -19,9 +20,24 @@ struct State {
   std::vector<std::size_t> by_gid;
 };
 
+/// A history stride as the checkpoint stores it (it depends on the run's contact parts).
+int stored_stride(const char* file, const char* attribute) {
+  int value = 3;
+  const hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return value;
+  if (H5Aexists(f, attribute) > 0) {
+    const hid_t a = H5Aopen(f, attribute, H5P_DEFAULT);
+    if (H5Aread(a, H5T_NATIVE_INT, &value) < 0) value = 3;
+    H5Aclose(a);
+  }
+  H5Fclose(f);
+  return value;
+}
+
 State load(const char* file) {
   State s;
-  s.pairs.stride = s.surfaces.stride = 3;
+  s.pairs.stride = stored_stride(file, "pair_history_stride");
+  s.surfaces.stride = stored_stride(file, "surface_history_stride");
   s.meta = kerf::read_checkpoint(kerf::Comm(MPI_COMM_SELF), file, s.p, s.pairs, s.surfaces);
   s.by_gid.resize(s.p.n_owned());
   std::iota(s.by_gid.begin(), s.by_gid.end(), std::size_t{0});
