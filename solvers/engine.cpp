@@ -73,7 +73,8 @@ void Engine::start() {
   sim_.decomp.repartition(sim_.decomp.block_weights(sim_.particles, kStartParticleWeight, {}));
   sim_.pair_records.stride = sim_.pair_history_stride;
   sim_.surface_records.stride = sim_.surface_history_stride();
-  sim_.pair_list.stride = sim_.pair_history_stride;
+  sim_.pair_list.stride = sim_.contact_history;
+  sim_.pair_list.bond_stride = sim_.pair_history_stride - sim_.contact_history;
   rebuild(true);
   if (sim_.bonds.install_pending) install_bonds_now();
   compute_forces(false);
@@ -86,8 +87,8 @@ void Engine::install_bonds_now() {
   BondRun& b = s.bonds;
   std::vector<RegionBox> boxes;
   for (const DamageRegion& r : b.regions) boxes.push_back({r.lo, r.hi});
-  install_bonds(s.particles, s.pair_list, b.model, s.box, b.offset, boxes);
-  std::vector<double> counts = count_bonds(s.particles, s.pair_list, b.offset, boxes.size());
+  install_bonds(s.particles, s.pair_list, b.model, s.box, boxes);
+  std::vector<double> counts = count_bonds(s.particles, s.pair_list, boxes.size());
   const double made = counts[0];
   s.comm.sum_in_place(counts);
   b.initial = std::llround(counts[0]);
@@ -101,7 +102,8 @@ void Engine::resume() {
       Decomposition(sim_.comm, sim_.box, 2.0 * sim_.max_radius + sim_.skin, sim_.balance.block_bins);
   for (auto& s : sim_.surfaces) s->set_time(sim_.time);
   sim_.decomp.repartition(sim_.decomp.block_weights(sim_.particles, kStartParticleWeight, {}));
-  sim_.pair_list.stride = sim_.pair_history_stride;
+  sim_.pair_list.stride = sim_.contact_history;
+  sim_.pair_list.bond_stride = sim_.pair_history_stride - sim_.contact_history;
   // The lists are a function of x_list_ref and list_time, both restored: the same
   // lists as the uninterrupted run, without touching positions.
   rebuild(false);
@@ -336,7 +338,7 @@ void Engine::compute_forces(bool advance) {
     // Outside a step (start, after changing particles) nothing has moved: the bonds'
     // loads are applied as they stand, with no increment.
     BondRun& b = s.bonds;
-    const BondCounts c = compute_bond_forces(p, s.pair_list, b.model, s.box, b.offset, advance ? s.dt() : 0.0,
+    const BondCounts c = compute_bond_forces(p, s.pair_list, b.model, s.box, advance ? s.dt() : 0.0,
                                              b.max_gap, s.step + (advance ? 1 : 0), s.time, b.events);
     b.local_bonds = c.bonds;
     b.broken_since_output += c.broken;

@@ -83,7 +83,7 @@ void RunOutput::write_series_row() {
   const std::size_t bond_at = buf.size();
   const BondRun& bonds = sim_.bonds;
   if (bonds.model.enabled) {
-    const std::vector<double> counts = count_bonds(p, sim_.pair_list, bonds.offset, bonds.regions.size());
+    const std::vector<double> counts = count_bonds(p, sim_.pair_list, bonds.regions.size());
     buf.insert(buf.end(), counts.begin(), counts.end());
   }
   sim_.comm.sum_in_place(buf);
@@ -224,7 +224,7 @@ GridBlock RunOutput::cell_block(FluidField field, const std::string& name) const
 void RunOutput::write_vtk() {
   if (sim_.bonds.model.enabled) {
     std::vector<double> per;
-    count_particle_bonds(sim_.particles, sim_.pair_list, sim_.bonds.offset, per);
+    count_particle_bonds(sim_.particles, sim_.pair_list, per);
     sim_.particles.bonds.assign(per.begin(), per.end());
   }
   vtk_.write_particles(sim_.step, sim_.time, sim_.particles);

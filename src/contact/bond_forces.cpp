@@ -17,16 +17,6 @@ Vec3 separation(const ParticleStore& p, std::uint32_t i, std::uint32_t j, const 
   return d;
 }
 
-ParallelBondState read_state(const double* h) {
-  ParallelBondState s;
-  s.normal = Vec3(h[BondSlot::kNormal], h[BondSlot::kNormal + 1], h[BondSlot::kNormal + 2]);
-  s.normal_force = h[BondSlot::kNormalForce];
-  s.shear_force = Vec3(h[BondSlot::kShearForce], h[BondSlot::kShearForce + 1], h[BondSlot::kShearForce + 2]);
-  s.twist_moment = h[BondSlot::kTwist];
-  s.bend_moment = Vec3(h[BondSlot::kBend], h[BondSlot::kBend + 1], h[BondSlot::kBend + 2]);
-  return s;
-}
-
 void write_state(const ParallelBondState& s, double* h) {
   for (int a = 0; a < 3; ++a) {
     h[BondSlot::kNormal + a] = s.normal[a];
@@ -35,6 +25,15 @@ void write_state(const ParallelBondState& s, double* h) {
   }
   h[BondSlot::kNormalForce] = s.normal_force;
   h[BondSlot::kTwist] = s.twist_moment;
+}
+
+/// f(row particle, partner, bond state) for every intact bond, in list order.
+template <class F>
+void for_each_bond(const PairList& list, F&& f) {
+  for (std::size_t k = 0; k < list.n_bonds(); ++k) {
+    const double* h = list.bond(k);
+    if (h[BondSlot::kState] != 0.0) f(list.bond_row[k], list.partner[list.bond_entry[k]], h);
+  }
 }
 
 template <class F>
@@ -47,12 +46,14 @@ void for_each_pair(const PairList& list, F&& f) {
 
 }  // namespace
 
-void install_bonds(ParticleStore& p, PairList& list, const BondModel& model, const Box& box, int offset,
+void install_bonds(ParticleStore& p, PairList& list, const BondModel& model, const Box& box,
                    const std::vector<RegionBox>& regions) {
   const Vec3 box_length = box.length();
   const bool periodic = box.any_periodic();
   const auto n_owned = static_cast<std::uint32_t>(p.n_owned());
-  const auto stride = static_cast<std::size_t>(list.stride);
+  list.bond_entry.clear();
+  list.bond_row.clear();
+  list.bond_state.clear();
   p.bonds_initial.assign(p.size(), 0);
   for_each_pair(list, [&](std::uint32_t i, std::uint32_t j, std::uint32_t e) {
     if (!model.bondable[static_cast<std::size_t>(p.material[i])] ||
@@ -62,8 +63,7 @@ void install_bonds(ParticleStore& p, PairList& list, const BondModel& model, con
     const double rsum = p.radius[i] + p.radius[j];
     const double dist = d.norm();
     if (dist - rsum > model.gap_ratio * rsum) return;
-    double* h = list.history.data() + e * stride + static_cast<std::size_t>(offset);
-    std::fill(h, h + BondSlot::kSize, 0.0);
+    double* h = list.add_bond(e, i);
     const int set = model.set_of(p.x[i], p.x[i] - d);
     h[BondSlot::kState] = 1.0;
     h[BondSlot::kSet] = static_cast<double>(set);
@@ -82,14 +82,10 @@ void install_bonds(ParticleStore& p, PairList& list, const BondModel& model, con
   });
 }
 
-std::vector<double> count_bonds(const ParticleStore& p, const PairList& list, int offset,
-                                std::size_t regions) {
+std::vector<double> count_bonds(const ParticleStore& p, const PairList& list, std::size_t regions) {
   const auto n_owned = static_cast<std::uint32_t>(p.n_owned());
-  const auto stride = static_cast<std::size_t>(list.stride);
   std::vector<double> out(1 + regions, 0.0);
-  for_each_pair(list, [&](std::uint32_t i, std::uint32_t j, std::uint32_t e) {
-    const double* h = list.history.data() + e * stride + static_cast<std::size_t>(offset);
-    if (h[BondSlot::kState] == 0.0) return;
+  for_each_bond(list, [&](std::uint32_t i, std::uint32_t j, const double* h) {
     const double share = (i < n_owned && j < n_owned) ? 1.0 : 0.5;
     out[0] += share;
     const auto mask = static_cast<std::uint64_t>(h[BondSlot::kRegions]);
@@ -99,70 +95,178 @@ std::vector<double> count_bonds(const ParticleStore& p, const PairList& list, in
   return out;
 }
 
+namespace {
+
+/// Per-lane data of a bond batch that the law does not see: who the pair is and the
+/// geometry the increments are formed from.
+template <int W>
+struct BondLanes {
+  alignas(64) double dx[W], dy[W], dz[W], ri[W], rj[W], dvx[W], dvy[W], dvz[W];
+  alignas(64) double wix[W], wiy[W], wiz[W], wjx[W], wjy[W], wjz[W];
+  alignas(64) double lambda[W], modulus[W], shear_fraction[W], ci[W], cj[W], gap[W];
+  std::uint32_t i[W], j[W], e[W];
+  int set[W];
+};
+
+/// Normal, lever arms, increments and bond parameters of lanes 0..n-1 (vectorised).
+template <int W>
+void bond_kinematics(BondLanes<W>& q, BondBatch<W>& b, double dt) {
+  for (int l = 0; l < b.n; ++l) {
+    const double dist = std::sqrt(q.dx[l] * q.dx[l] + q.dy[l] * q.dy[l] + q.dz[l] * q.dz[l]);
+    const double inv = 1.0 / dist;
+    const double nx = q.dx[l] * inv, ny = q.dy[l] * inv, nz = q.dz[l] * inv;
+    const double gap = dist - q.ri[l] - q.rj[l];
+    // Lever arms to the bond centre, halfway across the gap (or the overlap).
+    const double ci = q.ri[l] + 0.5 * gap, cj = q.rj[l] + 0.5 * gap;
+    const double sx = ci * q.wix[l] + cj * q.wjx[l], sy = ci * q.wiy[l] + cj * q.wjy[l],
+                 sz = ci * q.wiz[l] + cj * q.wjz[l];
+    // v_rel = v_i - v_j - (ci w_i + cj w_j) x n; the half-step velocities times dt are the
+    // displacement of the step.
+    b.dux[l] = (q.dvx[l] - (sy * nz - sz * ny)) * dt;
+    b.duy[l] = (q.dvy[l] - (sz * nx - sx * nz)) * dt;
+    b.duz[l] = (q.dvz[l] - (sx * ny - sy * nx)) * dt;
+    b.dtx[l] = (q.wix[l] - q.wjx[l]) * dt;
+    b.dty[l] = (q.wiy[l] - q.wjy[l]) * dt;
+    b.dtz[l] = (q.wiz[l] - q.wjz[l]) * dt;
+    b.nx[l] = nx;
+    b.ny[l] = ny;
+    b.nz[l] = nz;
+    b.radius[l] = q.lambda[l] * std::min(q.ri[l], q.rj[l]);
+    b.kn[l] = q.modulus[l] / (q.ri[l] + q.rj[l]);
+    b.ks[l] = b.kn[l] * q.shear_fraction[l];
+    q.ci[l] = ci;
+    q.cj[l] = cj;
+    q.gap[l] = gap;
+  }
+}
+
+}  // namespace
+
 BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel& model, const Box& box,
-                               int offset, double dt, double max_gap, std::int64_t step, double time,
+                               double dt, double max_gap, std::int64_t step, double time,
                                std::vector<CrackEvent>& events) {
+  constexpr int W = kBondLanes;
   const Vec3 box_length = box.length();
   const bool periodic = box.any_periodic();
   const auto n_owned = static_cast<std::uint32_t>(p.n_owned());
-  const auto stride = static_cast<std::size_t>(list.stride);
+  // Parameters of each bond set, looked up per lane.
+  const std::size_t sets = model.joints.size() + 1;
+  std::vector<double> lambda(sets), modulus(sets), fraction(sets), moments(sets);
+  for (std::size_t k = 0; k < sets; ++k) {
+    const BondProperties& pr = model.properties(static_cast<int>(k));
+    lambda[k] = pr.radius_multiplier;
+    modulus[k] = pr.modulus;
+    fraction[k] = 1.0 / pr.stiffness_ratio;
+    moments[k] = model.type == BondType::Parallel ? 1.0 : 0.0;
+  }
   BondCounts counts;
-  for_each_pair(list, [&](std::uint32_t i, std::uint32_t j, std::uint32_t e) {
-    double* h = list.history.data() + e * stride + static_cast<std::size_t>(offset);
-    if (h[BondSlot::kState] == 0.0) return;
-    const Vec3 d = separation(p, i, j, box_length, periodic);
-    const double dist = d.norm();
-    const Vec3 n = d / dist;
-    const double ri = p.radius[i], rj = p.radius[j];
-    const double gap = dist - ri - rj;
-    // Lever arms to the bond centre, halfway across the gap (or the overlap).
-    const double ci = ri + 0.5 * gap, cj = rj + 0.5 * gap;
-    const Vec3 v_rel = p.v[i] - p.v[j] - (ci * p.omega[i] + cj * p.omega[j]).cross(n);
-    const Vec3 dtheta = (p.omega[i] - p.omega[j]) * dt;
-    const int set = static_cast<int>(h[BondSlot::kSet]);
-    ParallelBondParams pb = model.params(set, ri, rj);
-    pb.tensile_strength = h[BondSlot::kTensile];
-    pb.shear_strength = h[BondSlot::kShear];
-    ParallelBondState s = read_state(h);
-    BondFailure failure = update_parallel_bond(pb, n, v_rel * dt, dtheta, s);
-    if (failure == BondFailure::None && gap > max_gap) failure = BondFailure::Tension;
-    const bool own_i = i < n_owned, own_j = j < n_owned;
-    if (failure != BondFailure::None) {
-      if (own_i) {
-        CrackEvent ev;
-        ev.step = step;
-        ev.time = time;
-        ev.x = p.x[i] - ci * n;
-        ev.mode = failure;
-        ev.a = p.gid[i];
-        ev.b = p.gid[j];
-        ev.set = set;
-        events.push_back(ev);
-        ++counts.broken;
+  BondBatch<W> b;
+  BondLanes<W> q;
+  b.n = 0;
+
+  auto flush = [&]() {
+    bond_kinematics(q, b, dt);
+    parallel_bond_lanes(b);
+    for (int l = 0; l < b.n; ++l) {
+      const std::uint32_t i = q.i[l], j = q.j[l];
+      double* h = list.bond(q.e[l]);
+      const bool own_i = i < n_owned, own_j = j < n_owned;
+      const Vec3 n(b.nx[l], b.ny[l], b.nz[l]);
+      int fail = b.fail[l];
+      if (fail == 0 && q.gap[l] > max_gap) fail = 1;  // the list would lose it
+      if (fail != 0) {
+        if (own_i) {
+          CrackEvent ev;
+          ev.step = step;
+          ev.time = time;
+          ev.x = p.x[i] - q.ci[l] * n;
+          ev.mode = fail == 1 ? BondFailure::Tension : BondFailure::Shear;
+          ev.a = p.gid[i];
+          ev.b = p.gid[j];
+          ev.set = q.set[l];
+          events.push_back(ev);
+          ++counts.broken;
+        }
+        std::fill(h, h + BondSlot::kSize, 0.0);
+        continue;
       }
-      std::fill(h, h + BondSlot::kSize, 0.0);
-      return;
+      h[BondSlot::kNormal] = b.onx[l];
+      h[BondSlot::kNormal + 1] = b.ony[l];
+      h[BondSlot::kNormal + 2] = b.onz[l];
+      h[BondSlot::kNormalForce] = b.fn[l];
+      h[BondSlot::kShearForce] = b.fsx[l];
+      h[BondSlot::kShearForce + 1] = b.fsy[l];
+      h[BondSlot::kShearForce + 2] = b.fsz[l];
+      h[BondSlot::kTwist] = b.mt[l];
+      h[BondSlot::kBend] = b.mbx[l];
+      h[BondSlot::kBend + 1] = b.mby[l];
+      h[BondSlot::kBend + 2] = b.mbz[l];
+      counts.bonds += (own_i && own_j) ? 1.0 : 0.5;
+      // F_n > 0 is tension: it pulls a towards b.
+      const Vec3 fs(b.fsx[l], b.fsy[l], b.fsz[l]);
+      const Vec3 force = -b.fn[l] * n + fs;
+      const Vec3 moment = b.mt[l] * n + Vec3(b.mbx[l], b.mby[l], b.mbz[l]);
+      const Vec3 qt = (-n).cross(fs);
+      p.f[i] += force;
+      p.f[j] -= force;
+      p.torque[i] += q.ci[l] * qt + moment;
+      p.torque[j] += q.cj[l] * qt - moment;
     }
-    write_state(s, h);
-    counts.bonds += (own_i && own_j) ? 1.0 : 0.5;
-    // F_n > 0 is tension: it pulls a towards b.
-    const Vec3 force = -s.normal_force * n + s.shear_force;
-    const Vec3 moment = s.twist_moment * n + s.bend_moment;
-    const Vec3 qt = (-n).cross(s.shear_force);
-    p.f[i] += force;
-    p.f[j] -= force;
-    p.torque[i] += ci * qt + moment;
-    p.torque[j] += cj * qt - moment;
-  });
+    b.n = 0;
+  };
+
+  for (std::uint32_t k = 0; k < list.n_bonds(); ++k) {
+    const double* h = list.bond(k);
+    if (h[BondSlot::kState] == 0.0) continue;  // broken since the list was built
+    const std::uint32_t i = list.bond_row[k], j = list.partner[list.bond_entry[k]];
+    const int l = b.n++;
+    const Vec3 d = separation(p, i, j, box_length, periodic);
+    q.dx[l] = d.x();
+    q.dy[l] = d.y();
+    q.dz[l] = d.z();
+    q.ri[l] = p.radius[i];
+    q.rj[l] = p.radius[j];
+    const Vec3 dv = p.v[i] - p.v[j];
+    q.dvx[l] = dv.x();
+    q.dvy[l] = dv.y();
+    q.dvz[l] = dv.z();
+    q.wix[l] = p.omega[i].x();
+    q.wiy[l] = p.omega[i].y();
+    q.wiz[l] = p.omega[i].z();
+    q.wjx[l] = p.omega[j].x();
+    q.wjy[l] = p.omega[j].y();
+    q.wjz[l] = p.omega[j].z();
+    const auto set = static_cast<std::size_t>(h[BondSlot::kSet]);
+    q.lambda[l] = lambda[set];
+    q.modulus[l] = modulus[set];
+    q.shear_fraction[l] = fraction[set];
+    b.moments[l] = moments[set];
+    q.i[l] = i;
+    q.j[l] = j;
+    q.e[l] = k;
+    q.set[l] = static_cast<int>(set);
+    b.sigma_c[l] = h[BondSlot::kTensile];
+    b.tau_c[l] = h[BondSlot::kShear];
+    b.onx[l] = h[BondSlot::kNormal];
+    b.ony[l] = h[BondSlot::kNormal + 1];
+    b.onz[l] = h[BondSlot::kNormal + 2];
+    b.fn[l] = h[BondSlot::kNormalForce];
+    b.fsx[l] = h[BondSlot::kShearForce];
+    b.fsy[l] = h[BondSlot::kShearForce + 1];
+    b.fsz[l] = h[BondSlot::kShearForce + 2];
+    b.mt[l] = h[BondSlot::kTwist];
+    b.mbx[l] = h[BondSlot::kBend];
+    b.mby[l] = h[BondSlot::kBend + 1];
+    b.mbz[l] = h[BondSlot::kBend + 2];
+    if (b.n == W) flush();
+  }
+  if (b.n > 0) flush();
   return counts;
 }
 
-void count_particle_bonds(const ParticleStore& p, const PairList& list, int offset,
-                          std::vector<double>& out) {
+void count_particle_bonds(const ParticleStore& p, const PairList& list, std::vector<double>& out) {
   out.assign(p.size(), 0.0);
-  const auto stride = static_cast<std::size_t>(list.stride);
-  for_each_pair(list, [&](std::uint32_t i, std::uint32_t j, std::uint32_t e) {
-    if (list.history[e * stride + static_cast<std::size_t>(offset + BondSlot::kState)] == 0.0) return;
+  for_each_bond(list, [&](std::uint32_t i, std::uint32_t j, const double*) {
     out[i] += 1.0;
     out[j] += 1.0;
   });

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <numeric>
+#include <string>
+
+#include "kerf/core/error.hpp"
 
 namespace kerf {
 
@@ -114,8 +117,17 @@ PairListStats build_pair_list(const ParticleStore& p, const BinGrid& grid, doubl
   // Attach history: records are sorted by (gid_a, gid_b); each row's partners by gid_b.
   PairListStats stats;
   stats.pairs = list.partner.size();
-  list.stride = records.stride;
-  list.history.assign(list.partner.size() * static_cast<std::size_t>(list.stride), 0.0);
+  // A bonded list (bond_stride set by the caller) splits each record into the contact
+  // part and, where a bond is intact, a slot of the dense bond table.
+  if (list.bond_stride == 0) list.stride = records.stride;
+  const auto contact = static_cast<std::size_t>(list.stride);
+  if (records.size() > 0 && records.stride != list.stride + list.bond_stride)
+    throw Error("pair history records of stride " + std::to_string(records.stride) + " for a list of " +
+                std::to_string(list.stride) + " + " + std::to_string(list.bond_stride));
+  list.history.assign(list.partner.size() * contact, 0.0);
+  list.bond_entry.clear();
+  list.bond_row.clear();
+  list.bond_state.clear();
   if (records.size() > 0) {
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t beg = list.row_start[k], end = list.row_start[k + 1];
@@ -128,7 +140,11 @@ PairListStats build_pair_list(const ParticleStore& p, const BinGrid& grid, doubl
         while (it != records.keys.end() && it->first == ga && it->second < gb) ++it;
         if (it != records.keys.end() && it->first == ga && it->second == gb) {
           const auto src = records.value(static_cast<std::size_t>(it - records.keys.begin()));
-          std::copy(src.begin(), src.end(), list.hist(e));
+          std::copy(src.begin(), src.begin() + static_cast<std::ptrdiff_t>(contact), list.hist(e));
+          // The bond part's first value is its state: 0 = no bond.
+          if (list.bond_stride > 0 && src[contact] != 0.0)
+            std::copy(src.begin() + static_cast<std::ptrdiff_t>(contact), src.end(),
+                      list.add_bond(e, list.order[k]));
           ++stats.histories_attached;
         }
       }
@@ -139,14 +155,23 @@ PairListStats build_pair_list(const ParticleStore& p, const BinGrid& grid, doubl
 
 void collect_pair_history(const ParticleStore& p, const PairList& list, HistoryRecords& records) {
   records.clear();
-  records.stride = list.stride;
-  if (list.stride == 0) return;
+  records.stride = list.stride + list.bond_stride;
+  if (records.stride == 0) return;
+  const auto contact = static_cast<std::size_t>(list.stride);
+  std::vector<double> line(static_cast<std::size_t>(records.stride));
+  std::size_t b = 0;  // next bond slot (bond_entry is ascending)
   const std::size_t rows = list.order.size();
   for (std::size_t k = 0; k < rows; ++k) {
     const std::int64_t ga = p.gid[list.order[k]];
     for (std::uint32_t e = list.row_start[k]; e < list.row_start[k + 1]; ++e) {
       const double* h = list.hist(e);
-      if (!is_zero_history(h, list.stride)) records.add(ga, p.gid[list.partner[e]], h);
+      std::copy(h, h + contact, line.begin());
+      std::fill(line.begin() + static_cast<std::ptrdiff_t>(contact), line.end(), 0.0);
+      if (b < list.n_bonds() && list.bond_entry[b] == e) {
+        const double* s = list.bond(b++);
+        std::copy(s, s + list.bond_stride, line.begin() + static_cast<std::ptrdiff_t>(contact));
+      }
+      if (!is_zero_history(line.data(), records.stride)) records.add(ga, p.gid[list.partner[e]], line.data());
     }
   }
   records.sort_unique();

@@ -109,7 +109,6 @@ void configure_bonds(const Deck& deck, Simulation& sim) {
       if (!(reg.hi[d] > reg.lo[d])) throw InputError(r.key_path("hi"), "must exceed lo in every component");
     run.regions.push_back(reg);
   }
-  run.offset = sim.contact_history;
   sim.pair_history_stride = sim.contact_history + BondSlot::kSize;
   run.install_pending = true;
 

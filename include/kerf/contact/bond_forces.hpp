@@ -15,6 +15,8 @@
 
 namespace kerf {
 
+inline constexpr int kBondLanes = 16;
+
 struct CrackEvent {
   std::int64_t step = 0;
   double time = 0.0;
@@ -39,24 +41,23 @@ struct RegionBox {
 /// Makes a bond for every listed pair of bondable materials whose gap is at most
 /// gap_ratio (r_a + r_b), at zero load with the pair's current normal, and marks the
 /// regions (at most BondSlot::kMaxRegions) its centre lies in. Sets bonds_initial of the
-/// owned particles. `offset` is where the bond state starts in a history line.
-void install_bonds(ParticleStore& p, PairList& list, const BondModel& model, const Box& box, int offset,
+/// owned particles. The bonds go to the list's bond table (bond_stride must be set).
+void install_bonds(ParticleStore& p, PairList& list, const BondModel& model, const Box& box,
                    const std::vector<RegionBox>& regions);
 
 /// Intact bonds: [0] all, [1 + k] those made in region k (shared ones counted 1/2, so
 /// the sums over ranks are bond counts).
-std::vector<double> count_bonds(const ParticleStore& p, const PairList& list, int offset,
-                                std::size_t regions);
+std::vector<double> count_bonds(const ParticleStore& p, const PairList& list, std::size_t regions);
 
 /// One step of every intact bond: increments from the relative motion over dt (the
 /// velocities are the half-step ones, so v dt is the displacement of the step), forces
 /// and moments added to both particles, breaks recorded in `events`. A bond whose gap
 /// exceeds `max_gap` breaks in tension (the list would lose it at the next build).
 BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel& model, const Box& box,
-                               int offset, double dt, double max_gap, std::int64_t step, double time,
+                               double dt, double max_gap, std::int64_t step, double time,
                                std::vector<CrackEvent>& events);
 
 /// Intact bonds of each local particle (for output); `out` is resized to p.size().
-void count_particle_bonds(const ParticleStore& p, const PairList& list, int offset, std::vector<double>& out);
+void count_particle_bonds(const ParticleStore& p, const PairList& list, std::vector<double>& out);
 
 }  // namespace kerf

@@ -79,7 +79,7 @@ struct BondModel {
     ParallelBondParams out;
     out.radius = pr.radius_multiplier * std::min(ra, rb);
     out.normal_stiffness = pr.modulus / (ra + rb);
-    out.shear_stiffness = out.normal_stiffness / pr.stiffness_ratio;
+    out.shear_stiffness = out.normal_stiffness * (1.0 / pr.stiffness_ratio);  // as the bond pass
     out.moments = type == BondType::Parallel;
     return out;
   }

@@ -18,8 +18,27 @@ struct PairList {
   std::vector<std::uint32_t> row_start;  ///< order.size() + 1 offsets into partner
   std::vector<std::uint32_t> partner;    ///< local index of the partner
   std::vector<double> history;           ///< stride per pair, zero when not in contact
+  /// Bond state of the pairs that have one (bonded runs), kept apart from `history` and
+  /// dense, so the contact loop streams only the law's history and the bond pass only
+  /// bonds. A history record is the contact part followed by the bond part.
+  int bond_stride = 0;
+  std::vector<std::uint32_t> bond_entry;  ///< pair index of each bond, ascending (list order)
+  std::vector<std::uint32_t> bond_row;    ///< local index of that pair's row particle
+  std::vector<double> bond_state;         ///< bond_stride per bond
 
   std::size_t n_pairs() const { return partner.size(); }
+  std::size_t n_bonds() const { return bond_entry.size(); }
+  double* bond(std::size_t k) { return bond_state.data() + k * static_cast<std::size_t>(bond_stride); }
+  const double* bond(std::size_t k) const {
+    return bond_state.data() + k * static_cast<std::size_t>(bond_stride);
+  }
+  /// Appends a bond slot for pair `entry` of row particle `row` (in list order).
+  double* add_bond(std::uint32_t entry, std::uint32_t row) {
+    bond_entry.push_back(entry);
+    bond_row.push_back(row);
+    bond_state.resize(bond_state.size() + static_cast<std::size_t>(bond_stride), 0.0);
+    return bond(bond_entry.size() - 1);
+  }
   double* hist(std::size_t pair) { return history.data() + pair * static_cast<std::size_t>(stride); }
   const double* hist(std::size_t pair) const {
     return history.data() + pair * static_cast<std::size_t>(stride);
@@ -29,6 +48,9 @@ struct PairList {
     row_start.assign(1, 0);
     partner.clear();
     history.clear();
+    bond_entry.clear();
+    bond_row.clear();
+    bond_state.clear();
   }
 };
 

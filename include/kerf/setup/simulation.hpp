@@ -86,7 +86,6 @@ struct DamageRegion {
 /// damage is measured against, and this rank's breaks not yet written.
 struct BondRun {
   BondModel model;
-  int offset = 0;                ///< first bond double in a pair's history line
   bool install_pending = false;  ///< make the bonds at the start (not on restart)
   double max_gap = 0.0;          ///< a bond stretched past this gap breaks [m]
   std::int64_t initial = 0;      ///< bonds made at installation (all ranks)
