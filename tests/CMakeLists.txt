@@ -62,6 +62,7 @@ add_subdirectory(unit)
 add_subdirectory(verification)
 add_subdirectory(mpi)
 add_subdirectory(regression)
+add_subdirectory(lab)
 
 add_executable(compare_states support/compare_states.cpp)
 target_link_libraries(compare_states PRIVATE kerf_io)
