@@ -220,7 +220,9 @@ BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel
     if (h[BondSlot::kState] == 0.0) continue;  // broken since the list was built
     const std::uint32_t i = list.bond_row[k], j = list.partner[list.bond_entry[k]];
     const int l = b.n++;
-    const Vec3 d = separation(p, i, j, box_length, periodic);
+    Vec3 d = p.x[i] - p.x[j];
+    if (periodic && p.image[i] != p.image[j])
+      for (int a = 0; a < 3; ++a) d[a] += static_cast<double>(p.image[i][a] - p.image[j][a]) * box_length[a];
     q.dx[l] = d.x();
     q.dy[l] = d.y();
     q.dz[l] = d.z();

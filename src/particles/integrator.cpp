@@ -34,14 +34,22 @@ void verlet_second_half(ParticleStore& p, double dt, const Vec3& gravity) {
   }
 }
 
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as plain doubles");
+
 void apply_local_damping(ParticleStore& p, double alpha, const Vec3& gravity) {
-  auto sign = [](double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); };
-  for (std::size_t i = 0; i < p.n_owned(); ++i) {
-    if (p.flags[i] & kFlagFixed) continue;
-    const Vec3 total = p.f[i] + p.mass[i] * gravity;
-    for (int a = 0; a < 3; ++a) {
-      p.f[i][a] -= alpha * std::abs(total[a]) * sign(p.v[i][a]);
-      p.torque[i][a] -= alpha * std::abs(p.torque[i][a]) * sign(p.omega[i][a]);
+  // Branch-free sign (0 at rest) so the loop vectorises; held particles are left alone.
+  auto sign = [](double v) { return static_cast<double>(v > 0.0) - static_cast<double>(v < 0.0); };
+  const std::size_t n = p.n_owned();
+  double* const f = p.f.data()->data();
+  double* const t = p.torque.data()->data();
+  const double* const v = p.v.data()->data();
+  const double* const w = p.omega.data()->data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double keep = (p.flags[i] & kFlagFixed) ? 0.0 : alpha;
+    for (std::size_t a = 0; a < 3; ++a) {
+      const std::size_t k = 3 * i + a;
+      f[k] -= keep * std::abs(f[k] + p.mass[i] * gravity[static_cast<int>(a)]) * sign(v[k]);
+      t[k] -= keep * std::abs(t[k]) * sign(w[k]);
     }
   }
 }

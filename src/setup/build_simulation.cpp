@@ -275,11 +275,13 @@ void derive_particle_masses(Simulation& sim) {
   }
 }
 
-// Bonded packings: about six bonds per grain and the rotational modes (bending, and the
+// Bonded packings: several bonds per grain and the rotational modes (bending, and the
 // shear force's lever arm on 2/5 m r^2) make the stable step a fraction of the one-bond
-// time; measured limit in doc/physics.md "Bonds".
+// time. Measured (doc/physics.md "Bonds"): a simple cubic lattice (6 bonds per grain,
+// undamped) is stable at 0.6 and blows up at 0.65; a random packing with up to 12 bonds
+// per grain scales that by sqrt(6/12), to about 0.43.
 constexpr double kBondDefaultDtFraction = 0.15;
-constexpr double kBondMaxDtFraction = 0.5;
+constexpr double kBondMaxDtFraction = 0.4;
 
 void finalize_particle_dependent(const Deck& deck, Simulation& sim) {
   const auto& p = sim.particles;
