@@ -146,6 +146,23 @@ void RunOutput::write_series_row() {
   last_row_step_ = sim_.step;
 }
 
+namespace {
+
+/// A crack event from its cracks.csv row (step, time, x, y, z, mode, a, b, set).
+CrackEvent crack_from_row(const std::vector<double>& r) {
+  CrackEvent e;
+  e.step = static_cast<std::int64_t>(r[0]);
+  e.time = r[1];
+  e.x = Vec3(r[2], r[3], r[4]);
+  e.mode = static_cast<BondFailure>(static_cast<int>(r[5]));
+  e.a = static_cast<std::int64_t>(r[6]);
+  e.b = static_cast<std::int64_t>(r[7]);
+  e.set = static_cast<int>(r[8]);
+  return e;
+}
+
+}  // namespace
+
 void RunOutput::write_cracks() {
   constexpr std::size_t kFields = 9;
   std::vector<double> mine;
@@ -170,15 +187,7 @@ void RunOutput::write_cracks() {
   });
   for (const auto& r : rows) {
     cracks_.write_row(r);
-    CrackEvent e;
-    e.step = static_cast<std::int64_t>(r[0]);
-    e.time = r[1];
-    e.x = Vec3(r[2], r[3], r[4]);
-    e.mode = static_cast<BondFailure>(static_cast<int>(r[5]));
-    e.a = static_cast<std::int64_t>(r[6]);
-    e.b = static_cast<std::int64_t>(r[7]);
-    e.set = static_cast<int>(r[8]);
-    crack_log_.push_back(e);
+    crack_log_.push_back(crack_from_row(r));
   }
 }
 
@@ -192,15 +201,7 @@ void RunOutput::load_crack_log(std::int64_t up_to_step) {
     std::string cell;
     while (std::getline(s, cell, ',')) v.push_back(std::strtod(cell.c_str(), nullptr));
     if (v.size() < 9 || static_cast<std::int64_t>(v[0]) > up_to_step) continue;
-    CrackEvent e;
-    e.step = static_cast<std::int64_t>(v[0]);
-    e.time = v[1];
-    e.x = Vec3(v[2], v[3], v[4]);
-    e.mode = static_cast<BondFailure>(static_cast<int>(v[5]));
-    e.a = static_cast<std::int64_t>(v[6]);
-    e.b = static_cast<std::int64_t>(v[7]);
-    e.set = static_cast<int>(v[8]);
-    crack_log_.push_back(e);
+    crack_log_.push_back(crack_from_row(v));
   }
 }
 

@@ -4,6 +4,12 @@ include(GoogleTest)
 # Open MPI refuses to run as root unless told; CI containers run as root.
 set(KERF_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 set(KERF_BIN $<TARGET_FILE:kerf>)
+# The Python with numpy, matplotlib and h5py that the checks run on (scripts/env.sh).
+if(DEFINED ENV{KERF_PYTHON})
+  set(KERF_PY $ENV{KERF_PYTHON})
+else()
+  set(KERF_PY /usr/bin/python3)
+endif()
 
 # kerf_gtest(<name> SOURCES ... DEPENDS ... [LABEL l] [TIMEOUT s] [MPI_MAIN]): a GoogleTest
 # program, each TEST registered with ctest under its label (unit by default). MPI_MAIN

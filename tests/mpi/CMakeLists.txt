@@ -86,11 +86,6 @@ set_tests_properties(restart_with_reordered_materials_refused PROPERTIES LABELS 
 # Bonds: a bonded lattice cut by a blade on 1, 2, 3, 4 ranks must give the same bits,
 # the same series.csv and cracks.csv, and lose exactly the bonds it records as broken
 # (none vanish in migration); a restart from 2 ranks on 3 continues bit-identically.
-if(DEFINED ENV{KERF_PYTHON})
-  set(BOND_PY $ENV{KERF_PYTHON})
-else()
-  set(BOND_PY /usr/bin/python3)
-endif()
 add_test(NAME bonded_np1
   COMMAND ${SUPPORT}/run_compare.sh 1 ${WORK}/bonded_np1 - $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/bonded_cut.yaml)
 set_tests_properties(bonded_np1 PROPERTIES LABELS mpi FIXTURES_SETUP bonded ENVIRONMENT "${KERF_TEST_ENV}"
@@ -103,7 +98,7 @@ foreach(np 2 3 4)
     PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
 endforeach()
 add_test(NAME bonded_bond_count_conserved_and_ranks_identical
-  COMMAND ${BOND_PY} ${SUPPORT}/bond_count_check.py ${WORK}/bonded_np1 ${WORK}/bonded_np2 ${WORK}/bonded_np3
+  COMMAND ${KERF_PY} ${SUPPORT}/bond_count_check.py ${WORK}/bonded_np1 ${WORK}/bonded_np2 ${WORK}/bonded_np3
           ${WORK}/bonded_np4)
 set_tests_properties(bonded_bond_count_conserved_and_ranks_identical PROPERTIES LABELS mpi
   FIXTURES_REQUIRED "bonded;bonded_ranks")

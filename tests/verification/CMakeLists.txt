@@ -30,11 +30,6 @@ set(SUPPORT ${PROJECT_SOURCE_DIR}/tests/support)
 set(COUPLED ${CMAKE_CURRENT_SOURCE_DIR}/coupled)
 set(CWORK ${CMAKE_BINARY_DIR}/tests/coupled_runs)
 set(COMPARE $<TARGET_FILE:compare_states>)
-if(DEFINED ENV{KERF_PYTHON})
-  set(KERF_PY $ENV{KERF_PYTHON})
-else()
-  set(KERF_PY /usr/bin/python3)
-endif()
 set(CHECK ${KERF_PY} ${SUPPORT}/coupled_check.py)
 
 # name, ranks, deck, extra kerf arguments: a run that later checks read (a fixture).
