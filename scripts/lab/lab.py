@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
-"""Virtual rock lab: UCS and Brazilian (and unconfined triaxial stub) tests with kerf.
+"""Virtual rock lab: UCS and Brazilian tests with kerf.
 
-    lab.py ucs|brazilian MATERIAL.yaml --out DIR [--speed V] [--strain EPS]
+    lab.py ucs|brazilian MATERIAL.yaml --out DIR [--speed V] [--strain EPS] [--shift DX,DY]
 
 MATERIAL.yaml holds a `materials:` entry (the rock, first key) and a `bonds:` block; both
 are copied verbatim into the generated deck. The specimen is cut from a settled dense bed
-(/work/shared/bench/bed_50k.csv by default), loaded between two steel platens (plane
+(../shared/bench/bed_50k.csv beside the repository, or $KERF_SHARED/bench/, by default;
+--shift moves the specimen in the bed, for the scatter over packings), loaded between two steel platens (plane
 walls) under Cundall local damping, and the macro properties are computed from
 series.csv (platen forces), checkpoints (lateral strain) and cracks.csv (failure pattern).
 Each test writes DIR/curve.csv, DIR/curve.png and DIR/result.json.
@@ -24,7 +25,8 @@ import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
-DEFAULT_BED = "/work/shared/bench/bed_50k.csv"
+SHARED = os.environ.get("KERF_SHARED", os.path.join(os.path.dirname(REPO), "shared"))
+DEFAULT_BED = os.path.join(SHARED, "bench", "bed_50k.csv")
 DEFAULT_KERF = os.path.join(REPO, "build", "bin", "kerf")
 STEEL = {"density": 7800, "youngs_modulus": 2.0e11, "poisson_ratio": 0.3,
          "restitution": 0.5, "friction": 0.3}
@@ -50,9 +52,14 @@ def bed_centre(bed):
     return 0.5 * (lo + hi)
 
 
-def cut_prism(bed, width, height):
-    """Spheres lying wholly inside a square prism (axis z) at the bed centre."""
-    c = bed_centre(bed)
+def specimen_centre(bed, shift):
+    """Where the specimen is cut: the bed centre moved by shift = (dx, dy)."""
+    return bed_centre(bed) + np.array([shift[0], shift[1], 0.0])
+
+
+def cut_prism(bed, width, height, shift=(0.0, 0.0)):
+    """Spheres lying wholly inside a square prism (axis z) at the specimen centre."""
+    c = specimen_centre(bed, shift)
     r = bed[:, 3]
     keep = ((np.abs(bed[:, 0] - c[0]) <= 0.5 * width - r)
             & (np.abs(bed[:, 1] - c[1]) <= 0.5 * width - r)
@@ -60,9 +67,9 @@ def cut_prism(bed, width, height):
     return flatten_ends(bed[keep], c[2] - 0.5 * height, c[2] + 0.5 * height)
 
 
-def cut_disc(bed, diameter, thickness):
-    """Spheres lying wholly inside a disc (axis y) at the bed centre."""
-    c = bed_centre(bed)
+def cut_disc(bed, diameter, thickness, shift=(0.0, 0.0)):
+    """Spheres lying wholly inside a disc (axis y) at the specimen centre."""
+    c = specimen_centre(bed, shift)
     r = bed[:, 3]
     rho = np.hypot(bed[:, 0] - c[0], bed[:, 2] - c[2])
     keep = (rho <= 0.5 * diameter - r) & (np.abs(bed[:, 1] - c[1]) <= 0.5 * thickness - r)
@@ -309,7 +316,7 @@ def save_curve(path, cols, names):
 # --------------------------------------------------------------------------- tests
 def ucs_test(args, rock, mats, bonds, bed):
     """Unconfined compression of a 10 x 10 x 20 mm prism: UCS, E, nu, crack pattern."""
-    spec = cut_prism(bed, PRISM["width"], PRISM["height"])
+    spec = cut_prism(bed, PRISM["width"], PRISM["height"], args.shift)
     spec_file = os.path.join(args.out, "specimen.csv")
     save_specimen(spec, spec_file)
     zlo, zhi = z_extent(spec)
@@ -367,7 +374,7 @@ def elastic_from_gauges(gauges, dt, time, stress):
 def brazilian_test(args, rock, mats, bonds, bed):
     """Diametral compression of a D 20 x 5 mm disc: BTS = 2 F / (pi D t), crack pattern."""
     D, th = DISC["diameter"], DISC["thickness"]
-    spec = cut_disc(bed, D, th)
+    spec = cut_disc(bed, D, th, args.shift)
     spec_file = os.path.join(args.out, "specimen.csv")
     save_specimen(spec, spec_file)
     zlo, zhi = z_extent(spec)
@@ -379,7 +386,7 @@ def brazilian_test(args, rock, mats, bonds, bed):
     stress = 2 * force / (math.pi * D * th)
     ipk = int(np.argmax(stress))
     bts = float(stress[ipk])
-    cx = bed_centre(bed)[0]
+    cx = specimen_centre(bed, args.shift)[0]
     res = {"test": "brazilian", "BTS": bts, "peak_force": float(force[ipk]),
            "peak_strain": float(strain[ipk]), "peak_reached": bool(ipk < len(stress) - 5),
            "particles": int(len(spec)), "diameter": D, "thickness": th, "speed": args.speed,
@@ -419,7 +426,15 @@ def parse_args(argv=None):
                    help="platen travel / specimen size (default 0.004 ucs, 0.003 brazilian)")
     p.add_argument("--bed", default=DEFAULT_BED, help="settled bed CSV to cut the specimen from")
     p.add_argument("--kerf", default=os.environ.get("KERF", DEFAULT_KERF))
+    p.add_argument("--shift", default="0,0",
+                   help="dx,dy [m] of the specimen centre from the bed centre (another packing)")
     a = p.parse_args(argv)
+    try:
+        a.shift = tuple(float(v) for v in a.shift.split(","))
+        if len(a.shift) != 2:
+            raise ValueError
+    except ValueError:
+        p.error(f"--shift: '{a.shift}' is not two numbers dx,dy [m]")
     if a.strain is None:
         a.strain = 0.004 if a.test == "ucs" else 0.003
     return a
