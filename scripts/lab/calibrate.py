@@ -89,20 +89,48 @@ def load_targets(path):
     return t
 
 
-def measure(targets, p, work, speed):
+# Specimen centres (dx, dy from the bed centre, m): one packing per shift. The mean over
+# several packings is what a material is calibrated to (VALIDATION case 8: 3 packings).
+PACKING_SHIFTS = [(0.0, 0.0), (-0.007, -0.007), (0.007, 0.007), (-0.007, 0.007), (0.007, -0.007)]
+
+
+def run_packings(test, material, work, speed, strain, packings):
+    """lab.py `test` on each of the first `packings` specimen positions."""
+    out = []
+    for k, (dx, dy) in enumerate(PACKING_SHIFTS[:packings]):
+        out.append(lab.main([test, material, "--out", os.path.join(work, f"{test}{k}"), "--speed", str(speed),
+                             "--strain", str(strain), f"--shift={dx},{dy}"]))
+    return out
+
+
+def mean_sd(values):
+    """Mean and sample standard deviation (0 for one value)."""
+    m = sum(values) / len(values)
+    sd = (sum((v - m) ** 2 for v in values) / (len(values) - 1)) ** 0.5 if len(values) > 1 else 0.0
+    return m, sd
+
+
+def measure_material(targets, material, work, speed, packings=1):
+    """UCS and Brazilian of a material file over `packings` packings: mean macro
+    properties, their standard deviations (`sd_<key>`) and the failure pattern."""
+    strains = travel_strains(targets)
+    us = run_packings("ucs", material, work, speed, strains["ucs"], packings)
+    bs = run_packings("brazilian", material, work, speed, strains["brazilian"], packings)
+    out = {}
+    for key, runs in (("E", us), ("nu", us), ("UCS", us), ("BTS", bs)):
+        out[key], out["sd_" + key] = mean_sd([r[key] for r in runs])
+    out["seconds"] = sum(r["wall_seconds"] for r in us + bs)
+    out["tension_fraction_ucs"] = mean_sd([r["tension_fraction"] for r in us])[0]
+    out["central_band_fraction_bts"] = mean_sd([r.get("central_band_fraction", float("nan")) for r in bs])[0]
+    return out
+
+
+def measure(targets, p, work, speed, packings=1):
     """Run UCS and Brazilian on the parameters p; return the macro properties."""
     os.makedirs(work, exist_ok=True)
     mat = os.path.join(work, "material.yaml")
     lab.write_yaml(material_doc(targets, p), mat)
-    strains = travel_strains(targets)
-    u = lab.main(["ucs", mat, "--out", os.path.join(work, "ucs"), "--speed", str(speed),
-                  "--strain", str(strains["ucs"])])
-    b = lab.main(["brazilian", mat, "--out", os.path.join(work, "bts"), "--speed", str(speed),
-                  "--strain", str(strains["brazilian"])])
-    return {"E": u["E"], "nu": u["nu"], "UCS": u["UCS"], "BTS": b["BTS"],
-            "seconds": u["wall_seconds"] + b["wall_seconds"],
-            "tension_fraction_ucs": u["tension_fraction"],
-            "central_band_fraction_bts": b.get("central_band_fraction", float("nan"))}
+    return measure_material(targets, mat, work, speed, packings)
 
 
 def update(p, m, t, damp):
@@ -146,6 +174,8 @@ def main(argv=None):
     ap.add_argument("--damp", type=float, default=0.9, help="exponent of the rescaling factors")
     ap.add_argument("--speed", type=float, default=0.05)
     ap.add_argument("--material-out", default=None, help="material file (default DIR/material.yaml)")
+    ap.add_argument("--packings", type=int, default=3, choices=range(1, len(PACKING_SHIFTS) + 1),
+                    help="specimens cut at different places of the bed; targets are met by their mean")
     a = ap.parse_args(argv)
     try:
         t = load_targets(a.targets)
@@ -156,7 +186,7 @@ def main(argv=None):
     p = initial_guess(t)
     rows, best = [], None
     for it in range(a.max_iter):
-        m = measure(t, p, os.path.join(a.out, f"it{it:02d}"), a.speed)
+        m = measure(t, p, os.path.join(a.out, f"it{it:02d}"), a.speed, a.packings)
         err = errors(m, t)
         row = {"iteration": it, **p, **m, **{f"err_{k}": v for k, v in err.items()},
                "max_error": max(abs(v) for v in err.values())}

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """ctest: the virtual lab on the shipped sandstone must give UCS and BTS within 5% of its
-calibration targets (E and nu are printed; they are reported, not asserted).
+calibration targets as the mean over three packings (specimens cut at three places of
+the bed; VALIDATION case 8). E, nu and the scatter are printed, not asserted.
 
     check_lab.py MATERIAL.yaml TARGETS.yaml WORKDIR [KERF]
 """
@@ -10,24 +11,22 @@ import sys
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(REPO, "scripts", "lab"))
 import calibrate  # noqa: E402
-import lab  # noqa: E402
 
 
 def main():
     material, targets, work = sys.argv[1:4]
-    # The calibration's platen speed: the test reproduces the calibrated run.
-    kerf = ["--speed", "0.1"] + (["--kerf", sys.argv[4]] if len(sys.argv) > 4 else [])
+    if len(sys.argv) > 4:
+        os.environ["KERF"] = sys.argv[4]  # lab.py's default kerf
     t = calibrate.load_targets(targets)
-    strains = calibrate.travel_strains(t)
-    u = lab.main(["ucs", material, "--out", os.path.join(work, "ucs"),
-                  "--strain", str(strains["ucs"])] + kerf)
-    b = lab.main(["brazilian", material, "--out", os.path.join(work, "bts"),
-                  "--strain", str(strains["brazilian"])] + kerf)
-    print(f"E {u['E']/1e9:.3f} GPa (target {t['E']/1e9:.3g}), nu {u['nu']:.3f} (target {t['nu']})")
+    # The calibration's platen speed and packings: the test reproduces the calibrated runs.
+    m = calibrate.measure_material(t, material, work, speed=0.1, packings=3)
+    print(f"E {m['E']/1e9:.3f} +- {m['sd_E']/1e9:.3f} GPa (target {t['E']/1e9:.3g}), "
+          f"nu {m['nu']:.3f} +- {m['sd_nu']:.3f} (target {t['nu']})")
     ok = True
-    for name, got in (("UCS", u["UCS"]), ("BTS", b["BTS"])):
-        err = got / t[name] - 1
-        print(f"{name} {got/1e6:.3f} MPa, target {t[name]/1e6:.3f} MPa, error {err*100:+.1f}%")
+    for name in ("UCS", "BTS"):
+        err = m[name] / t[name] - 1
+        print(f"{name} {m[name]/1e6:.3f} +- {m['sd_' + name]/1e6:.3f} MPa (3 packings), "
+              f"target {t[name]/1e6:.3f} MPa, error of the mean {err*100:+.1f}%")
         ok &= abs(err) <= 0.05
     return 0 if ok else 1
 
