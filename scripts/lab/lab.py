@@ -154,13 +154,20 @@ def write_yaml(doc, path):
         yaml.safe_dump(doc, f, sort_keys=False)
 
 
+KERF_GUARD_STOP = 3  # kerf's exit code when a guard stopped the run (doc/running.md)
+
+
 def run_kerf(kerf, deck_path, out):
-    """Run kerf quietly into a fresh folder (old checkpoints would mix into the analysis);
-    stop the lab with kerf's message if it fails."""
+    """Run kerf quietly into a fresh folder (old checkpoints would mix into the analysis).
+    A guard stop (crushed grains past the peak) keeps what was written up to it: the
+    analysis then checks that the peak came before the stop. Any other failure stops
+    the lab with kerf's message."""
     shutil.rmtree(out, ignore_errors=True)
     res = subprocess.run([kerf, "run", deck_path, "--out", out, "-q"],
                          capture_output=True, text=True)
-    if res.returncode != 0:
+    if res.returncode == KERF_GUARD_STOP and os.path.exists(os.path.join(out, "series.csv")):
+        print("warning: kerf stopped on a guard; analysing the run up to it:\n" + res.stderr.strip().splitlines()[-1])
+    elif res.returncode != 0:
         sys.exit(f"kerf failed ({res.returncode}):\n{res.stdout}\n{res.stderr}")
     return res.stdout
 
