@@ -19,10 +19,7 @@ while (($#)); do
     *) echo "bonded.sh: unknown option '$1' (allowed: --ranks, --repeats, --out)" >&2; exit 2 ;;
   esac
 done
-shared=${KERF_SHARED:-$(cd "$root/.." && pwd)/shared}
-source "$root/scripts/env.sh"
-[ -x "$root/build/bin/kerf" ] || "$root/scripts/setup.sh"
-kerf="$root/build/bin/kerf"
+source "$root/scripts/bench/common.sh"
 bed="$shared/bench/bed_50k.csv"
 mkdir -p "$out"
 out=$(cd "$out" && pwd)

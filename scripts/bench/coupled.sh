@@ -21,10 +21,7 @@ while (($#)); do
     *) echo "coupled.sh: unknown option '$1' (allowed: --ranks, --steps, --interval, --repeats, --out)" >&2; exit 2 ;;
   esac
 done
-shared=${KERF_SHARED:-$(cd "$root/.." && pwd)/shared}
-source "$root/scripts/env.sh"
-[ -x "$root/build/bin/kerf" ] || "$root/scripts/setup.sh"
-kerf="$root/build/bin/kerf"
+source "$root/scripts/bench/common.sh"
 deck="$root/cases/sand_blade_30m/case.yaml"
 mkdir -p "$out"
 out=$(cd "$out" && pwd)  # deck paths resolve from the deck's folder

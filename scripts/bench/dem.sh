@@ -18,12 +18,9 @@ while (($#)); do
     *) echo "dem.sh: unknown option '$1' (allowed: --ranks, --scenes, --repeats, --out)" >&2; exit 2 ;;
   esac
 done
-shared=${KERF_SHARED:-$(cd "$root/.." && pwd)/shared}
+source "$root/scripts/bench/common.sh"
 bed_csv="$shared/bench/bed_50k.csv"
 [ -f "$bed_csv" ] || { echo "dem.sh: $bed_csv not found (set KERF_SHARED)" >&2; exit 2; }
-source "$root/scripts/env.sh"
-[ -x "$root/build/bin/kerf" ] || "$root/scripts/setup.sh"
-kerf="$root/build/bin/kerf"
 mkdir -p "$out"
 results="$out/results.csv"
 echo "scene,code,ranks,repeat,particle_steps_per_s,bytes_per_particle,mean_fx_N" > "$results"
