@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace kerf {
 
@@ -151,13 +152,14 @@ BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel
   const auto n_owned = static_cast<std::uint32_t>(p.n_owned());
   // Parameters of each bond set, looked up per lane.
   const std::size_t sets = model.joints.size() + 1;
-  std::vector<double> lambda(sets), modulus(sets), fraction(sets), moments(sets);
+  std::vector<double> lambda(sets), modulus(sets), fraction(sets), moments(sets), tan_phi(sets);
   for (std::size_t k = 0; k < sets; ++k) {
     const BondProperties& pr = model.properties(static_cast<int>(k));
     lambda[k] = pr.radius_multiplier;
     modulus[k] = pr.modulus;
     fraction[k] = 1.0 / pr.stiffness_ratio;
     moments[k] = model.type == BondType::Parallel ? 1.0 : 0.0;
+    tan_phi[k] = std::tan(pr.friction_angle * std::numbers::pi / 180.0);
   }
   BondCounts counts;
   BondBatch<W> b;
@@ -243,6 +245,7 @@ BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel
     q.modulus[l] = modulus[set];
     q.shear_fraction[l] = fraction[set];
     b.moments[l] = moments[set];
+    b.tan_phi[l] = tan_phi[set];
     q.i[l] = i;
     q.j[l] = j;
     q.e[l] = k;

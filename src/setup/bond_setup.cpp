@@ -28,6 +28,7 @@ BondProperties read_properties(const DeckView& v, const BondProperties* base) {
   pr.tensile_sd = v.real("tensile_strength_sd");
   pr.shear_mean = v.real("shear_strength");
   pr.shear_sd = v.real("shear_strength_sd");
+  if (v.real("friction_angle") >= 0.0) pr.friction_angle = v.real("friction_angle");
   for (const char* which : {"tensile_strength", "shear_strength"}) {
     const double mean = v.real(which), sd = v.real(std::string(which) + "_sd");
     if (!(mean > 0.0))

@@ -429,7 +429,7 @@ void declare_fluid(Section& root) {
         .doc_("no_flow, ambient (open water at the hydrostatic pressure) or inflow (fluid.inflow_flux)");
 }
 
-void declare_bond_strengths(Section& s, const std::string& dflt) {
+void declare_bond_strengths(Section& s, const std::string& dflt, bool joint) {
   s.param("tensile_strength", Type::Real)
       .unit_("Pa")
       .default_(dflt)
@@ -450,6 +450,14 @@ void declare_bond_strengths(Section& s, const std::string& dflt) {
       .default_("0")
       .non_negative()
       .doc_("standard deviation of tau_c (at most the mean)");
+  s.param("friction_angle", Type::Real)
+      .unit_("deg")
+      .default_(joint ? "-1" : "0")
+      .min_(joint ? -1.0 : 0.0)
+      .max_(89.0)
+      .doc_(joint ? "phi of the joint bonds' shear limit; -1 = the rock's"
+                  : "phi of the Mohr-Coulomb shear limit tau_c - sigma tan(phi): compression (sigma < 0) "
+                    "strengthens a bond in shear; 0 = tau_c alone");
 }
 
 void declare_bonds(Section& root) {
@@ -486,7 +494,7 @@ void declare_bonds(Section& root) {
       .default_("1")
       .positive()
       .doc_("kn / ks of the bonds (Poisson's ratio rises with it)");
-  declare_bond_strengths(b, "0");
+  declare_bond_strengths(b, "0", false);
   b.param("seed", Type::Int).default_("1").non_negative().doc_("random seed of the strength scatter");
 
   Section& j = b.list("joints", "Joint sets: bonds that cross one of the set's planes get its properties.");
@@ -501,7 +509,7 @@ void declare_bonds(Section& root) {
   j.param("origin", Type::Vec3).unit_("m").default_("[0, 0, 0]").doc_("a point on the first plane");
   j.param("spacing", Type::Real).unit_("m").required_().positive().doc_("distance between planes");
   j.param("count", Type::Int).default_("1").min_(1).doc_("number of planes");
-  declare_bond_strengths(j, "0");
+  declare_bond_strengths(j, "0", true);
   j.param("modulus", Type::Real)
       .unit_("Pa")
       .default_("0")

@@ -126,6 +126,34 @@ TEST(ParallelBond, TurningThePairTurnsShearAndBending) {
   EXPECT_NEAR(s.shear_force.normalized().dot(Vec3(-std::cos(a), 0.0, std::sin(a))), 1.0, 1e-12);
 }
 
+// Mohr-Coulomb shear limit: a bond held in compression F0 breaks in shear only at
+// |F_s| = tau_c A + F0 tan(phi), against tau_c A without friction.
+TEST(ParallelBond, CompressionRaisesTheShearStrengthByTanPhi) {
+  ParallelBondParams p = rock_bond();
+  p.friction_tangent = std::tan(30.0 * std::numbers::pi / 180.0);
+  const double area = p.area();
+  const double f0 = 0.5 * p.tensile_strength * area;              // compression, below any crushing limit
+  const double ds = 1e-4 * p.shear_strength / p.shear_stiffness;  // shear increment per step
+  auto shear_at_break = [&](double tan_phi) {
+    ParallelBondParams q = p;
+    q.friction_tangent = tan_phi;
+    ParallelBondState s;
+    update_parallel_bond(q, Vec3::UnitZ(), Vec3(0, 0, -f0 / (q.normal_stiffness * area)), Vec3::Zero(), s);
+    double last = 0.0;
+    for (int k = 0; k < 100000; ++k) {
+      last = s.shear_force.norm();
+      if (update_parallel_bond(q, Vec3::UnitZ(), Vec3(ds, 0, 0), Vec3::Zero(), s) != BondFailure::None) {
+        EXPECT_EQ(s.failure, BondFailure::Shear);
+        return last;
+      }
+    }
+    return -1.0;
+  };
+  const double step = p.shear_stiffness * area * ds;
+  EXPECT_NEAR(shear_at_break(0.0), p.shear_strength * area, step);
+  EXPECT_NEAR(shear_at_break(p.friction_tangent), p.shear_strength * area + f0 * p.friction_tangent, step);
+}
+
 TEST(ParallelBond, BrokenBondStaysBroken) {
   const ParallelBondParams p = rock_bond();
   ParallelBondState s;

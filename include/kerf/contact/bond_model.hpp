@@ -10,7 +10,9 @@
 // pair with the same operations (rank-count-independent bits). A broken bond's state is
 // cleared: the pair is an ordinary frictional contact from then on.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,7 @@ struct BondProperties {
   double stiffness_ratio = 1.0;                 ///< kn / ks
   double tensile_mean = 0.0, tensile_sd = 0.0;  ///< sigma_c [Pa]
   double shear_mean = 0.0, shear_sd = 0.0;      ///< tau_c [Pa]
+  double friction_angle = 0.0;                  ///< phi [deg] of the shear limit tau_c - sigma tan(phi)
 };
 
 /// Parallel planes n . (x - origin) = k spacing, k = 0 .. count-1.
@@ -81,6 +84,7 @@ struct BondModel {
     out.normal_stiffness = pr.modulus / (ra + rb);
     out.shear_stiffness = out.normal_stiffness * (1.0 / pr.stiffness_ratio);  // as the bond pass
     out.moments = type == BondType::Parallel;
+    out.friction_tangent = std::tan(pr.friction_angle * std::numbers::pi / 180.0);
     return out;
   }
   /// Largest normal stiffness kn Abar of a bond between two particles of radius r (for

@@ -5,7 +5,8 @@
 // A = pi R^2, I = pi R^4 / 4, J = pi R^4 / 2, with kn, ks stiffnesses per area [Pa/m].
 // It breaks when the peak stress at its rim reaches a strength:
 //   sigma_max = F_n / A + |M_bend| R / I >= sigma_c   (tension; F_n positive in tension)
-//   tau_max   = |F_s| / A + |M_twist| R / J >= tau_c  (shear)
+//   tau_max   = |F_s| / A + |M_twist| R / J >= tau_c - (F_n / A) tan(phi)  (shear;
+//               Mohr-Coulomb: compression strengthens it, phi = 0 by default)
 // so the single-bond failure loads are sigma_c pi R^2 (tension), tau_c pi R^2 (shear),
 // sigma_c pi R^3 / 4 (bending) and tau_c pi R^3 / 2 (twist). A pure function of the
 // increment of relative motion: it knows nothing of particles, lists or ranks.
@@ -21,7 +22,8 @@ struct ParallelBondParams {
   double normal_stiffness = 0;  ///< kn per unit area [Pa/m]
   double shear_stiffness = 0;   ///< ks per unit area [Pa/m]
   double tensile_strength = 0;  ///< sigma_c [Pa]
-  double shear_strength = 0;    ///< tau_c [Pa]
+  double shear_strength = 0;    ///< tau_c [Pa]: the cohesion c of the Mohr-Coulomb limit
+  double friction_tangent = 0;  ///< tan(phi) of that limit (0: tau_c alone)
   /// false: a contact bond (force only): no twist or bending moment, and it breaks on
   /// F_n >= sigma_c A or |F_s| >= tau_c A.
   bool moments = true;
@@ -60,7 +62,7 @@ struct BondBatch {
   // Step input: current unit normal (b to a), increments of displacement and rotation.
   alignas(64) double nx[W], ny[W], nz[W], dux[W], duy[W], duz[W], dtx[W], dty[W], dtz[W];
   // Parameters: bond radius, kn, ks [Pa/m], strengths [Pa], 1 with moments / 0 without.
-  alignas(64) double radius[W], kn[W], ks[W], sigma_c[W], tau_c[W], moments[W];
+  alignas(64) double radius[W], kn[W], ks[W], sigma_c[W], tau_c[W], tan_phi[W], moments[W];
   // State, read and updated: normal of the last update, F_n, F_s, M_twist, M_bend.
   alignas(64) double onx[W], ony[W], onz[W], fn[W], fsx[W], fsy[W], fsz[W], mt[W], mbx[W], mby[W], mbz[W];
   int fail[W];  ///< result: 0 intact, 1 tension, 2 shear
@@ -113,7 +115,8 @@ inline void parallel_bond_lanes(BondBatch<W>& b) {
     const double t_left = b.sigma_c[l] * area - fn;
     const bool tension =
         t_left <= 0.0 || 16.0 * (mbx * mbx + mby * mby + mbz * mbz) >= t_left * t_left * r * r;
-    const double s_left = b.tau_c[l] * area - 2.0 * std::abs(mt) / r;
+    // (tau_c - (F_n / A) tan phi) A: F_n < 0 (compression) raises the shear strength.
+    const double s_left = b.tau_c[l] * area - fn * b.tan_phi[l] - 2.0 * std::abs(mt) / r;
     const bool shear = s_left <= 0.0 || fsx * fsx + fsy * fsy + fsz * fsz >= s_left * s_left;
     b.fail[l] = tension ? 1 : (shear ? 2 : 0);
     b.onx[l] = nx;
@@ -145,6 +148,7 @@ inline BondFailure update_parallel_bond(const ParallelBondParams& p, const Vec3&
   b.dtx[0] = dtheta.x(), b.dty[0] = dtheta.y(), b.dtz[0] = dtheta.z();
   b.radius[0] = p.radius, b.kn[0] = p.normal_stiffness, b.ks[0] = p.shear_stiffness;
   b.sigma_c[0] = p.tensile_strength, b.tau_c[0] = p.shear_strength, b.moments[0] = p.moments ? 1.0 : 0.0;
+  b.tan_phi[0] = p.friction_tangent;
   b.onx[0] = s.normal.x(), b.ony[0] = s.normal.y(), b.onz[0] = s.normal.z();
   b.fn[0] = s.normal_force;
   b.fsx[0] = s.shear_force.x(), b.fsy[0] = s.shear_force.y(), b.fsz[0] = s.shear_force.z();
