@@ -712,10 +712,56 @@ std::string read_file(const fs::path& file) {
   return text.str();
 }
 
+/// `from` merged into `into` where `into` has nothing: maps key by key (recursively),
+/// anything else only if absent, so the including deck wins over what it includes.
+void merge_missing(YAML::Node into, const YAML::Node& from) {
+  for (const auto& kv : from) {
+    const std::string key = kv.first.as<std::string>();
+    YAML::Node mine = into[key];
+    if (!mine.IsDefined() || mine.IsNull())
+      into[key] = YAML::Clone(kv.second);
+    else if (mine.IsMap() && kv.second.IsMap())
+      merge_missing(mine, kv.second);
+  }
+}
+
+/// The top-level `include:` (a file or a list of files, relative to the deck's folder):
+/// each file's mappings (a material file: `materials:` and `bonds:`) are merged in where
+/// the deck gives nothing, then the key is removed. One level: an included file may not
+/// include others.
+void expand_includes(YAML::Node tree, const fs::path& base) {
+  if (!tree.IsMap() || !tree["include"].IsDefined()) return;
+  const YAML::Node inc = YAML::Clone(tree["include"]);
+  tree.remove("include");
+  std::vector<std::string> files;
+  if (inc.IsScalar()) {
+    files.push_back(inc.Scalar());
+  } else if (inc.IsSequence()) {
+    for (const auto& f : inc) {
+      if (!f.IsScalar()) throw InputError("include", "expected file names, got " + describe(f));
+      files.push_back(f.Scalar());
+    }
+  } else {
+    throw InputError("include", "expected a file name or a list of file names, got " + describe(inc));
+  }
+  for (const std::string& name : files) {
+    const fs::path file = fs::path(name).is_absolute() ? fs::path(name) : base / name;
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec))
+      throw InputError("include", "cannot read '" + file.string() + "': no such file");
+    const YAML::Node part = parse_yaml(read_file(file), file.string());
+    if (!part.IsMap()) throw InputError("include", "'" + file.string() + "' is not a mapping of deck keys");
+    if (part["include"].IsDefined())
+      throw InputError("include", "'" + file.string() + "' includes other files: only the deck may include");
+    merge_missing(tree, part);
+  }
+}
+
 YAML::Node resolve(YAML::Node tree, const std::vector<std::string>& overrides, const Section& schema,
                    const fs::path& base) {
   Problems problems;
   if (!tree.IsDefined() || tree.IsNull()) tree.reset(YAML::Node(YAML::NodeType::Map));
+  expand_includes(tree, base);
   if (tree.IsMap()) {
     for (const auto& o : overrides) apply_override(tree, o, problems);
   }

@@ -529,7 +529,10 @@ void declare_bonds(Section& root) {
 
 Section build() {
   Section root;
-  root.doc = "A kerf run deck (YAML, SI units).";
+  root.doc =
+      "A kerf run deck (YAML, SI units). A top-level `include: FILE` (or a list of files, relative to the "
+      "deck's folder) merges each file's keys where the deck gives nothing, maps key by key: a calibrated "
+      "material from `cases/materials/` (its `materials:` and `bonds:`) is one line.";
   root.param("name", Type::String).doc_("case name (default: the name of the deck's folder)");
   root.param("gravity", Type::Vec3).unit_("m/s^2").default_("[0, 0, -9.81]").doc_("gravity");
   declare_domain(root);

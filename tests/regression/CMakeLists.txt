@@ -32,3 +32,14 @@ set_tests_properties(bad_deck_set_unknown_key bad_deck_set_bad_value PROPERTIES 
 add_test(NAME deck_reference_in_sync
   COMMAND ${SUPPORT}/deck_doc_check.sh $<TARGET_FILE:kerf> ${PROJECT_SOURCE_DIR}/doc/deck.md)
 set_tests_properties(deck_reference_in_sync PROPERTIES LABELS regression TIMEOUT 60 ENVIRONMENT "${KERF_TEST_ENV}")
+
+# include: a calibrated material file gives a deck its rock and bonds; the deck's own keys win.
+add_test(NAME include_material_run
+  COMMAND ${CMAKE_COMMAND} -E env ${KERF_TEST_ENV} $<TARGET_FILE:kerf> run
+          ${CMAKE_CURRENT_SOURCE_DIR}/include/sandstone_block.yaml --out ${WORK}/include_material -q)
+set_tests_properties(include_material_run PROPERTIES LABELS regression TIMEOUT 120 FIXTURES_SETUP include_material)
+add_test(NAME include_material_bonds_and_override
+  COMMAND ${SUPPORT}/json_check.sh ${WORK}/include_material/run.json
+          "j['deck']['bonds']['model'] == 'parallel' and j['deck']['materials']['rock']['friction'] == 0.4 and j['deck']['materials']['rock']['density'] == 2650")
+set_tests_properties(include_material_bonds_and_override PROPERTIES LABELS regression
+  FIXTURES_REQUIRED include_material)

@@ -548,6 +548,33 @@ TEST_F(DeckFile, LoadResolvesPathsAgainstTheDeckFolder) {
   EXPECT_EQ(&deck.schema(), &test_schema());
 }
 
+TEST_F(DeckFile, IncludeMergesAFileWhereTheDeckGivesNothing) {
+  write("sub/rock.yaml",
+        "materials:\n  rock: {density: 2650, friction: 0.3}\n  steel: {density: 7800}\ntime: {end: 9}\n");
+  fs::path file = write("sub/deck.yaml",
+                        "include: rock.yaml\ntime: {dt: 1e-5, end: 2}\n"
+                        "materials:\n  rock: {density: 2600}\n");
+  Deck deck = Deck::load(file, {}, test_schema());
+  const auto mats = deck.root().entries("materials");
+  ASSERT_EQ(mats.size(), 2u);
+  EXPECT_EQ(mats[0].second.real("density"), 2600.0) << "the deck wins";
+  EXPECT_EQ(mats[0].second.real("friction"), 0.3) << "merged key by key";
+  EXPECT_EQ(mats[1].second.real("density"), 7800.0);
+  EXPECT_EQ(deck.root().sub("time").real("end"), 2.0);
+  EXPECT_FALSE(deck.resolved()["include"].IsDefined());
+}
+
+TEST_F(DeckFile, IncludeOfAMissingFileNamesTheKeyAndTheFile) {
+  fs::path file = write("deck.yaml", "include: [nothere.yaml]\ntime: {dt: 1e-5}\n");
+  try {
+    Deck::load(file, {}, test_schema());
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_CONTAINS(e.what(), "include");
+    EXPECT_CONTAINS(e.what(), "nothere.yaml");
+  }
+}
+
 TEST_F(DeckFile, YamlSyntaxErrorNamesFileAndLine) {
   fs::path file = write("bad.yaml", "time:\n  dt: 1\nwalls: [1, 2\noutput: {}\n");
   try {
