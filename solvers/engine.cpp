@@ -341,7 +341,6 @@ void Engine::compute_forces(bool advance) {
     const BondCounts c = compute_bond_forces(p, s.pair_list, b.model, s.box, advance ? s.dt() : 0.0,
                                              b.max_gap, s.step + (advance ? 1 : 0), s.time, b.events);
     b.local_bonds = c.bonds;
-    b.broken_since_output += c.broken;
   }
   {
     ScopedPhase ph(timers_, Phase::Walls);

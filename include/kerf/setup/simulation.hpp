@@ -92,7 +92,6 @@ struct BondRun {
   std::vector<DamageRegion> regions;
   double local_bonds = 0.0;        ///< this rank's intact bonds after the last step
   std::vector<CrackEvent> events;  ///< breaks recorded on this rank, not yet written
-  std::int64_t broken_since_output = 0;
 };
 
 struct Simulation {
