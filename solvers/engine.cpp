@@ -338,8 +338,9 @@ void Engine::compute_forces(bool advance) {
     // Outside a step (start, after changing particles) nothing has moved: the bonds'
     // loads are applied as they stand, with no increment.
     BondRun& b = s.bonds;
-    const BondCounts c = compute_bond_forces(p, s.pair_list, b.model, s.box, advance ? s.dt() : 0.0,
-                                             b.max_gap, s.step + (advance ? 1 : 0), s.time, b.events);
+    const BondCounts c =
+        compute_bond_forces(p, s.pair_list, b.model, s.box, advance ? s.dt() : 0.0,
+                            kBondMaxGapPerSkin * s.skin, s.step + (advance ? 1 : 0), s.time, b.events);
     b.local_bonds = c.bonds;
   }
   {

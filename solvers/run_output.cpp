@@ -223,11 +223,7 @@ GridBlock RunOutput::cell_block(FluidField field, const std::string& name) const
 }
 
 void RunOutput::write_vtk() {
-  if (sim_.bonds.model.enabled) {
-    std::vector<double> per;
-    count_particle_bonds(sim_.particles, sim_.pair_list, per);
-    sim_.particles.bonds.assign(per.begin(), per.end());
-  }
+  if (sim_.bonds.model.enabled) count_particle_bonds(sim_.particles, sim_.pair_list);
   vtk_.write_particles(sim_.step, sim_.time, sim_.particles);
   std::vector<SurfaceMesh> meshes;
   const auto forces = engine_.global_step_forces();

@@ -8,16 +8,6 @@ namespace kerf {
 
 namespace {
 
-/// Separation x_i - x_j of a listed pair in the frame of this rank (as the contact loop
-/// forms it, so the same bits on every rank).
-Vec3 separation(const ParticleStore& p, std::uint32_t i, std::uint32_t j, const Vec3& box_length,
-                bool periodic) {
-  Vec3 d = p.x[i] - p.x[j];
-  if (periodic && p.image[i] != p.image[j])
-    for (int a = 0; a < 3; ++a) d[a] += static_cast<double>(p.image[i][a] - p.image[j][a]) * box_length[a];
-  return d;
-}
-
 void write_state(const ParallelBondState& s, double* h) {
   for (int a = 0; a < 3; ++a) {
     h[BondSlot::kNormal + a] = s.normal[a];
@@ -60,7 +50,7 @@ void install_bonds(ParticleStore& p, PairList& list, const BondModel& model, con
     if (!model.bondable[static_cast<std::size_t>(p.material[i])] ||
         !model.bondable[static_cast<std::size_t>(p.material[j])])
       return;
-    const Vec3 d = separation(p, i, j, box_length, periodic);
+    const Vec3 d = pair_separation(p, i, j, box_length, periodic);
     const double rsum = p.radius[i] + p.radius[j];
     const double dist = d.norm();
     if (dist - rsum > model.gap_ratio * rsum) return;
@@ -150,17 +140,6 @@ BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel
   const Vec3 box_length = box.length();
   const bool periodic = box.any_periodic();
   const auto n_owned = static_cast<std::uint32_t>(p.n_owned());
-  // Parameters of each bond set, looked up per lane.
-  const std::size_t sets = model.joints.size() + 1;
-  std::vector<double> lambda(sets), modulus(sets), fraction(sets), moments(sets), tan_phi(sets);
-  for (std::size_t k = 0; k < sets; ++k) {
-    const BondProperties& pr = model.properties(static_cast<int>(k));
-    lambda[k] = pr.radius_multiplier;
-    modulus[k] = pr.modulus;
-    fraction[k] = 1.0 / pr.stiffness_ratio;
-    moments[k] = model.type == BondType::Parallel ? 1.0 : 0.0;
-    tan_phi[k] = std::tan(pr.friction_angle * std::numbers::pi / 180.0);
-  }
   BondCounts counts;
   BondBatch<W> b;
   BondLanes<W> q;
@@ -222,9 +201,7 @@ BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel
     if (h[BondSlot::kState] == 0.0) continue;  // broken since the list was built
     const std::uint32_t i = list.bond_row[k], j = list.partner[list.bond_entry[k]];
     const int l = b.n++;
-    Vec3 d = p.x[i] - p.x[j];
-    if (periodic && p.image[i] != p.image[j])
-      for (int a = 0; a < 3; ++a) d[a] += static_cast<double>(p.image[i][a] - p.image[j][a]) * box_length[a];
+    const Vec3 d = pair_separation(p, i, j, box_length, periodic);
     q.dx[l] = d.x();
     q.dy[l] = d.y();
     q.dz[l] = d.z();
@@ -241,11 +218,12 @@ BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel
     q.wjy[l] = p.omega[j].y();
     q.wjz[l] = p.omega[j].z();
     const auto set = static_cast<std::size_t>(h[BondSlot::kSet]);
-    q.lambda[l] = lambda[set];
-    q.modulus[l] = modulus[set];
-    q.shear_fraction[l] = fraction[set];
-    b.moments[l] = moments[set];
-    b.tan_phi[l] = tan_phi[set];
+    const BondSetConstants& c = model.constants[set];
+    q.lambda[l] = c.lambda;
+    q.modulus[l] = c.modulus;
+    q.shear_fraction[l] = c.shear_fraction;
+    b.moments[l] = c.moments;
+    b.tan_phi[l] = c.tan_phi;
     q.i[l] = i;
     q.j[l] = j;
     q.e[l] = k;
@@ -269,11 +247,11 @@ BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel
   return counts;
 }
 
-void count_particle_bonds(const ParticleStore& p, const PairList& list, std::vector<double>& out) {
-  out.assign(p.size(), 0.0);
+void count_particle_bonds(ParticleStore& p, const PairList& list) {
+  p.bonds.assign(p.size(), 0);
   for_each_bond(list, [&](std::uint32_t i, std::uint32_t j, const double*) {
-    out[i] += 1.0;
-    out[j] += 1.0;
+    ++p.bonds[i];
+    ++p.bonds[j];
   });
 }
 

@@ -51,6 +51,16 @@ void BondModel::sample_strengths(int set, std::int64_t a, std::int64_t b, double
   shear = truncated(pr.shear_mean, pr.shear_sd, rad * std::sin(ang));
 }
 
+void BondModel::derive_constants() {
+  constants.clear();
+  for (int s = 0; s <= static_cast<int>(joints.size()); ++s) {
+    const BondProperties& pr = properties(s);
+    constants.push_back({pr.radius_multiplier, pr.modulus, 1.0 / pr.stiffness_ratio,
+                         type == BondType::Parallel ? 1.0 : 0.0,
+                         std::tan(pr.friction_angle * std::numbers::pi / 180.0)});
+  }
+}
+
 double BondModel::max_axial_stiffness(double r) const {
   double k = 0.0;
   for (int s = 0; s <= static_cast<int>(joints.size()); ++s) {

@@ -316,9 +316,15 @@ std::string pvti_summary(vtkImageData* layout, const CellGridPiece& piece, const
 
 // --- surfaces --------------------------------------------------------------------------------
 
-vtkSmartPointer<vtkPolyData> surface_polydata(const std::vector<SurfaceMesh>& surfaces) {
+/// An empty point set that keeps kerf's float64 positions (VTK's default is float32).
+vtkSmartPointer<vtkPoints> double_points() {
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
+  return points;
+}
+
+vtkSmartPointer<vtkPolyData> surface_polydata(const std::vector<SurfaceMesh>& surfaces) {
+  auto points = double_points();
   auto triangles = vtkSmartPointer<vtkCellArray>::New();
   auto ids = vtkSmartPointer<vtkTypeInt32Array>::New();
   ids->SetName("surface_id");
@@ -353,8 +359,7 @@ vtkSmartPointer<vtkPolyData> surface_polydata(const std::vector<SurfaceMesh>& su
 }
 
 vtkSmartPointer<vtkPolyData> point_polydata(const PointCloud& cloud) {
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
+  auto points = double_points();
   auto vertices = vtkSmartPointer<vtkCellArray>::New();
   for (const Vec3& p : cloud.points) {
     const vtkIdType id = points->InsertNextPoint(p.data());

@@ -111,6 +111,7 @@ void configure_bonds(const Deck& deck, Simulation& sim) {
     run.regions.push_back(reg);
   }
   sim.pair_history_stride = sim.contact_history + BondSlot::kSize;
+  run.model.derive_constants();
   run.install_pending = true;
 
   // Contact history from sample preparation (made without bonds) gets the wider line.
@@ -140,9 +141,6 @@ void finalize_bonds(const Deck& deck, Simulation& sim) {
                      fmt(run.model.gap_ratio) + " lets bonds span gaps up to " + fmt(reach) +
                          " m, more than contact.skin = " + fmt(sim.skin) +
                          " m: lower gap_ratio or raise contact.skin to at least " + fmt(reach));
-  // Between a list build and the next, partners approach or part by at most one skin,
-  // and the next build keeps pairs closer than one skin; 0.9 leaves a step's motion.
-  run.max_gap = 0.9 * sim.skin;
 }
 
 double bond_reference_time(const Simulation& sim) {

@@ -1,6 +1,7 @@
 #include "kerf/setup/deck_schema.hpp"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kerf/contact/contact_models.hpp"
@@ -429,27 +430,21 @@ void declare_fluid(Section& root) {
         .doc_("no_flow, ambient (open water at the hydrostatic pressure) or inflow (fluid.inflow_flux)");
 }
 
-void declare_bond_strengths(Section& s, const std::string& dflt, bool joint) {
-  s.param("tensile_strength", Type::Real)
-      .unit_("Pa")
-      .default_(dflt)
-      .non_negative()
-      .doc_("mean tensile strength sigma_c of the bonds");
-  s.param("tensile_strength_sd", Type::Real)
-      .unit_("Pa")
-      .default_("0")
-      .non_negative()
-      .doc_("standard deviation of sigma_c (normal, truncated at 3 sd; at most the mean)");
-  s.param("shear_strength", Type::Real)
-      .unit_("Pa")
-      .default_(dflt)
-      .non_negative()
-      .doc_("mean shear strength tau_c of the bonds");
-  s.param("shear_strength_sd", Type::Real)
-      .unit_("Pa")
-      .default_("0")
-      .non_negative()
-      .doc_("standard deviation of tau_c (at most the mean)");
+void declare_bond_strengths(Section& s, bool joint) {
+  for (const auto& [key, symbol] : {std::pair{"tensile", "sigma_c"}, std::pair{"shear", "tau_c"}}) {
+    const std::string name = std::string(key) + "_strength";
+    s.param(name, Type::Real)
+        .unit_("Pa")
+        .default_("0")
+        .non_negative()
+        .doc_("mean " + std::string(key) + " strength " + symbol + " of the bonds");
+    s.param(name + "_sd", Type::Real)
+        .unit_("Pa")
+        .default_("0")
+        .non_negative()
+        .doc_("standard deviation of " + std::string(symbol) +
+              " (normal, truncated at 3 sd; at most the mean)");
+  }
   s.param("friction_angle", Type::Real)
       .unit_("deg")
       .default_(joint ? "-1" : "0")
@@ -494,7 +489,7 @@ void declare_bonds(Section& root) {
       .default_("1")
       .positive()
       .doc_("kn / ks of the bonds (Poisson's ratio rises with it)");
-  declare_bond_strengths(b, "0", false);
+  declare_bond_strengths(b, false);
   b.param("seed", Type::Int).default_("1").non_negative().doc_("random seed of the strength scatter");
 
   Section& j = b.list("joints", "Joint sets: bonds that cross one of the set's planes get its properties.");
@@ -509,7 +504,7 @@ void declare_bonds(Section& root) {
   j.param("origin", Type::Vec3).unit_("m").default_("[0, 0, 0]").doc_("a point on the first plane");
   j.param("spacing", Type::Real).unit_("m").required_().positive().doc_("distance between planes");
   j.param("count", Type::Int).default_("1").min_(1).doc_("number of planes");
-  declare_bond_strengths(j, "0", true);
+  declare_bond_strengths(j, true);
   j.param("modulus", Type::Real)
       .unit_("Pa")
       .default_("0")

@@ -17,6 +17,11 @@ namespace kerf {
 
 inline constexpr int kBondLanes = 16;
 
+/// A bond whose gap grows past this fraction of the list skin breaks in tension: between
+/// two list builds partners part by at most one skin and the next build keeps pairs
+/// closer than one skin, so an intact bond is never dropped; 0.9 leaves a step's motion.
+inline constexpr double kBondMaxGapPerSkin = 0.9;
+
 struct CrackEvent {
   std::int64_t step = 0;
   double time = 0.0;
@@ -57,7 +62,7 @@ BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel
                                double dt, double max_gap, std::int64_t step, double time,
                                std::vector<CrackEvent>& events);
 
-/// Intact bonds of each local particle (for output); `out` is resized to p.size().
-void count_particle_bonds(const ParticleStore& p, const PairList& list, std::vector<double>& out);
+/// Intact bonds of each local particle into p.bonds (for output).
+void count_particle_bonds(ParticleStore& p, const PairList& list);
 
 }  // namespace kerf

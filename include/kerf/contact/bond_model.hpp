@@ -23,6 +23,12 @@ namespace kerf {
 
 enum class BondType { Parallel, Contact };
 
+/// What the bond pass reads per bond set, derived once from its properties: lambda,
+/// Ebar_c, ks/kn, 1 with moments (0 for contact bonds), tan(phi).
+struct BondSetConstants {
+  double lambda = 1.0, modulus = 0.0, shear_fraction = 1.0, moments = 1.0, tan_phi = 0.0;
+};
+
 /// Properties of one set of bonds (the intact rock, or the bonds crossing a joint set).
 struct BondProperties {
   double radius_multiplier = 1.0;               ///< lambda: bond radius = lambda min(r_a, r_b)
@@ -66,6 +72,7 @@ struct BondModel {
   BondProperties intact;
   std::vector<JointSet> joints;
   std::uint64_t seed = 1;
+  std::vector<BondSetConstants> constants;  ///< per set: 0 intact rock, k joint set k-1
 
   const BondProperties& properties(int set) const {
     return set == 0 ? intact : joints[static_cast<std::size_t>(set - 1)].properties;
@@ -76,17 +83,20 @@ struct BondModel {
   /// b), so a bond gets the same strength on any rank count and in any order of making.
   /// Truncated at 3 standard deviations and floored at 1e-3 of the mean.
   void sample_strengths(int set, std::int64_t a, std::int64_t b, double& tensile, double& shear) const;
-  /// The law's parameters of a bond of set `set` between radii ra, rb (strengths apart).
+  /// The law's parameters of a bond of set `set` between radii ra, rb (strengths apart),
+  /// from the derived constants, as the bond pass forms them.
   ParallelBondParams params(int set, double ra, double rb) const {
-    const BondProperties& pr = properties(set);
+    const BondSetConstants& c = constants[static_cast<std::size_t>(set)];
     ParallelBondParams out;
-    out.radius = pr.radius_multiplier * std::min(ra, rb);
-    out.normal_stiffness = pr.modulus / (ra + rb);
-    out.shear_stiffness = out.normal_stiffness * (1.0 / pr.stiffness_ratio);  // as the bond pass
-    out.moments = type == BondType::Parallel;
-    out.friction_tangent = std::tan(pr.friction_angle * std::numbers::pi / 180.0);
+    out.radius = c.lambda * std::min(ra, rb);
+    out.normal_stiffness = c.modulus / (ra + rb);
+    out.shear_stiffness = out.normal_stiffness * c.shear_fraction;
+    out.moments = c.moments != 0.0;
+    out.friction_tangent = c.tan_phi;
     return out;
   }
+  /// Fills `constants` from the properties (after the sets and the type are known).
+  void derive_constants();
   /// Largest normal stiffness kn Abar of a bond between two particles of radius r (for
   /// the critical time step).
   double max_axial_stiffness(double r) const;

@@ -265,8 +265,7 @@ double pair_normal_energy(const ParticleStore& p, const PairList& list, const Pa
     const std::uint32_t i = list.order[k];
     for (std::uint32_t s = list.row_start[k]; s < list.row_start[k + 1]; ++s) {
       const std::uint32_t j = list.partner[s];
-      Vec3 d = p.x[i] - p.x[j];
-      for (int a = 0; a < 3; ++a) d[a] += static_cast<double>(p.image[i][a] - p.image[j][a]) * box_length[a];
+      const Vec3 d = pair_separation(p, i, j, box_length, true);
       const double overlap = p.radius[i] + p.radius[j] - d.norm();
       if (overlap <= 0.0) continue;
       // Owned-ghost pairs are shared by two ranks: count half on each.

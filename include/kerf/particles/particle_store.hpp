@@ -118,6 +118,17 @@ class ParticleStore {
   std::size_t n_owned_ = 0;
 };
 
+/// Separation x_i - x_j of two local particles in this rank's frame: raw positions plus
+/// the integer image difference times the box lengths (`periodic`: any axis is), the same
+/// operations on every rank that holds the pair.
+inline Vec3 pair_separation(const ParticleStore& p, std::size_t i, std::size_t j, const Vec3& box_length,
+                            bool periodic) {
+  Vec3 d = p.x[i] - p.x[j];
+  if (periodic && p.image[i] != p.image[j])
+    for (int a = 0; a < 3; ++a) d[a] += static_cast<double>(p.image[i][a] - p.image[j][a]) * box_length[a];
+  return d;
+}
+
 /// Mass and rotational inertia of a solid sphere.
 double sphere_mass(double density, double radius);
 double sphere_inertia(double mass, double radius);

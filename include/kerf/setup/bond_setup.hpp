@@ -10,8 +10,7 @@ namespace kerf {
 /// the contact law are known). Checks strengths, scatter, joint planes.
 void configure_bonds(const Deck& deck, Simulation& sim);
 
-/// Checks that need the particles: the gap tolerance must fit in the list skin. Sets the
-/// largest gap a bond may reach before the lists could lose it.
+/// Checks that need the particles: the gap tolerance must fit in the list skin.
 void finalize_bonds(const Deck& deck, Simulation& sim);
 
 /// Critical time of the stiffest bond, sqrt(m / (kn Abar)) of the smallest bondable

@@ -87,7 +87,6 @@ struct DamageRegion {
 struct BondRun {
   BondModel model;
   bool install_pending = false;  ///< make the bonds at the start (not on restart)
-  double max_gap = 0.0;          ///< a bond stretched past this gap breaks [m]
   std::int64_t initial = 0;      ///< bonds made at installation (all ranks)
   std::vector<DamageRegion> regions;
   double local_bonds = 0.0;        ///< this rank's intact bonds after the last step
