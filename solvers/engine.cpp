@@ -9,6 +9,7 @@
 #include "kerf/core/error.hpp"
 #include "kerf/neighbor/pair_list_builder.hpp"
 #include "kerf/parallel/partitioner.hpp"
+#include "kerf/particles/clump_motion.hpp"
 #include "kerf/particles/integrator.hpp"
 #include "kerf/particles/pack.hpp"
 #include "kerf/setup/fluid_setup.hpp"
@@ -66,8 +67,7 @@ constexpr std::int64_t kStartParticleWeight = 32;
 }  // namespace
 
 void Engine::start() {
-  sim_.decomp =
-      Decomposition(sim_.comm, sim_.box, 2.0 * sim_.max_radius + sim_.skin, sim_.balance.block_bins);
+  sim_.decomp = Decomposition(sim_.comm, sim_.box, sim_.bin_size(), sim_.balance.block_bins);
   for (auto& s : sim_.surfaces) s->set_time(sim_.time);
   sim_.list_time = sim_.time;
   sim_.decomp.repartition(sim_.decomp.block_weights(sim_.particles, kStartParticleWeight, {}));
@@ -98,8 +98,7 @@ void Engine::install_bonds_now() {
 }
 
 void Engine::resume() {
-  sim_.decomp =
-      Decomposition(sim_.comm, sim_.box, 2.0 * sim_.max_radius + sim_.skin, sim_.balance.block_bins);
+  sim_.decomp = Decomposition(sim_.comm, sim_.box, sim_.bin_size(), sim_.balance.block_bins);
   for (auto& s : sim_.surfaces) s->set_time(sim_.time);
   sim_.decomp.repartition(sim_.decomp.block_weights(sim_.particles, kStartParticleWeight, {}));
   sim_.pair_list.stride = sim_.contact_history;
@@ -121,6 +120,7 @@ StepFlags Engine::step(bool want_progress) {
   {
     ScopedPhase ph(timers_, Phase::Integrate);
     max_d2 = verlet_first_half(s.particles, dt, s.gravity);
+    if (s.particles.has_clumps()) max_d2 = std::max(max_d2, clump_first_half(s.particles, dt, s.gravity));
     for (std::size_t i = 0; i < s.particles.n_owned(); ++i) {
       const double v2 = s.particles.v[i].squaredNorm();
       if (!(v2 <= max_v2)) {
@@ -159,11 +159,13 @@ StepFlags Engine::step(bool want_progress) {
     ScopedPhase ph(timers_, Phase::Integrate);
     if (s.local_damping > 0.0) apply_local_damping(s.particles, s.local_damping, s.gravity);
     verlet_second_half(s.particles, dt, s.gravity);
+    if (s.particles.has_clumps()) clump_second_half(s.particles, dt, s.gravity, s.local_damping);
     if (drag_rate_ > 0.0) {
       const double keep = 1.0 - std::min(1.0, drag_rate_ * dt);
       for (std::size_t i = 0; i < s.particles.n_owned(); ++i) {
         s.particles.v[i] *= keep;
         s.particles.omega[i] *= keep;
+        if (s.particles.is_member(i)) s.particles.body_v[i] *= keep;  // the body slows as one
       }
     }
   }
@@ -245,15 +247,20 @@ void Engine::apply_due_maintenance() {
   std::vector<std::uint8_t> keep(p.n_owned(), 1);
   bool any_gone = false;
   for (std::size_t i = 0; i < p.n_owned(); ++i) {
+    // A clump wraps and leaves as one body, by its centre.
+    const bool member = p.is_member(i);
     Int3 wrap{};
-    g.locate(p.x[i], wrap);
+    g.locate(member ? p.body_x[i] : p.x[i], wrap);
     for (int d = 0; d < 3; ++d)
-      if (wrap[d] != 0) p.x[i][d] += wrap[d] * len[d];
-    if (!s.box.inside(p.x[i])) {
+      if (wrap[d] != 0) {
+        p.x[i][d] += wrap[d] * len[d];
+        if (member) p.body_x[i][d] += wrap[d] * len[d];
+      }
+    if (!s.box.inside(member ? p.body_x[i] : p.x[i])) {
       keep[i] = 0;
       any_gone = true;
     }
-    p.x_list_ref[i] = p.x[i];
+    p.set_list_reference(i);
   }
   std::int64_t gone = 0;
   if (any_gone) {

@@ -14,6 +14,7 @@
 #include "kerf/io/run_info.hpp"
 #include "kerf/setup/bond_setup.hpp"
 #include "kerf/setup/build_simulation.hpp"
+#include "kerf/setup/clump_setup.hpp"
 #include "kerf/setup/deck_schema.hpp"
 #include "kerf/setup/fluid_setup.hpp"
 #include "run_output.hpp"
@@ -133,7 +134,9 @@ void report_start(const Simulation& sim, Engine& engine, bool resumed) {
   s << "kerf " << version() << " (" << git_describe() << ") on " << sim.comm.size() << " rank(s)\n"
     << "  case        " << sim.name << (resumed ? " (resumed at step " + std::to_string(sim.step) + ")" : "")
     << "\n"
-    << "  particles   " << sim.n_global << ", largest radius " << sim.max_radius << " m\n"
+    << "  particles   " << sim.n_global
+    << (sim.particles.has_clumps() ? " (members of " + std::to_string(sim.n_global / 4) + " tetrahedral clumps)" : "")
+    << ", largest radius " << sim.max_radius << " m\n"
     << "  contact     " << contact_model_name(sim.model) << ", skin " << sim.skin << " m\n"
     << "  time step   " << sim.dt() << " s = " << sim.time_step.fraction << " of the "
     << sim.time_step.reference_name << " (" << sim.time_step.reference_time << " s; stable limit "
@@ -295,6 +298,7 @@ int run_command(const RunOptions& opts) {
     sim.bonds.install_pending = false;
     sim.pair_records.stride = sim.pair_history_stride;
     sim.surface_records.stride = sim.surface_history_stride();
+    if (clumps_requested(deck)) sim.particles.enable_clumps();
     const CheckpointMeta meta =
         read_checkpoint(comm, restart, sim.particles, sim.pair_records, sim.surface_records);
     derive_particle_masses(sim);
@@ -327,6 +331,7 @@ int run_command(const RunOptions& opts) {
   } else {
     initial_particles(deck, sim, out);
     configure_bonds(deck, sim);
+    make_clumps(deck, sim);
     finalize_particle_dependent(deck, sim);
     finalize_bonds(deck, sim);
     check_initial_overlaps(sim);

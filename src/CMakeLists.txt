@@ -8,6 +8,7 @@ target_compile_definitions(kerf_core PRIVATE
 
 kerf_add_module(particles
   SOURCES particles/particle_store.cpp particles/history_records.cpp particles/integrator.cpp particles/pack.cpp
+          particles/clump_shape.cpp particles/clump_motion.cpp
   DEPENDS kerf_core)
 
 kerf_add_module(contact
@@ -34,7 +35,7 @@ kerf_add_module(io
 
 kerf_add_module(setup
   SOURCES setup/deck_schema.cpp setup/build_simulation.cpp setup/particle_input.cpp
-          setup/sample_generator.cpp setup/fluid_setup.cpp setup/bond_setup.cpp
+          setup/sample_generator.cpp setup/fluid_setup.cpp setup/bond_setup.cpp setup/clump_setup.cpp
   DEPENDS kerf_geometry kerf_neighbor kerf_parallel kerf_io kerf_coupling)
 vtk_module_autoinit(TARGETS kerf_io MODULES ${VTK_LIBRARIES})
 

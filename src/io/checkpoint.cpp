@@ -147,7 +147,14 @@ struct FieldColumns<Int3> {
   static constexpr hsize_t kWidth = 3;
   static constexpr bool kMatrix = true;
 };
+template <>
+struct FieldColumns<Vec4> {
+  using Scalar = double;
+  static constexpr hsize_t kWidth = 4;
+  static constexpr bool kMatrix = true;
+};
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+static_assert(sizeof(Vec4) == 4 * sizeof(double), "Vec4 must be four packed doubles");
 static_assert(sizeof(Int3) == 3 * sizeof(std::int32_t), "Int3 must be three packed int32");
 
 // --- tables ----------------------------------------------------------------------------------

@@ -98,6 +98,11 @@ struct VtkColumn<Vec3> {
   static constexpr int kComponents = 3;
 };
 template <>
+struct VtkColumn<Vec4> {
+  using Array = vtkDoubleArray;
+  static constexpr int kComponents = 4;
+};
+template <>
 struct VtkColumn<std::int64_t> {
   using Array = vtkTypeInt64Array;
   static constexpr int kComponents = 1;

@@ -35,6 +35,7 @@ PairListStats build_pair_list(const ParticleStore& p, const BinGrid& grid, doubl
   const std::size_t n_owned = p.n_owned();
   const std::size_t n = p.size();
   const Vec3 box_len = grid.box().length();
+  const bool clumps = p.has_clumps();
 
   // Merge owned (sorted by gid) and ghosts (sorted by gid, image) into one gid order.
   list.order.resize(n);
@@ -103,6 +104,7 @@ PairListStats build_pair_list(const ParticleStore& p, const BinGrid& grid, doubl
             if (pos_of[j] <= k) continue;
             if (i_ghost && j >= n_owned) continue;
             if (p.gid[j] == p.gid[i]) continue;
+            if (clumps && p.body[i] >= 0 && p.body[j] == p.body[i]) continue;  // one rigid body
             const double reach = p.radius[i] + p.radius[j] + skin;
             if ((q[i] - q[j]).squaredNorm() < reach * reach) cand.emplace_back(pos_of[j], j);
           }

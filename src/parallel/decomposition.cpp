@@ -48,7 +48,7 @@ void Decomposition::bin_owned(ParticleStore& p) {
   const BinGrid& g = grid();
   for (std::size_t i = 0; i < n; ++i) {
     Int3 wrap{};
-    owned_bin_[i] = g.index(g.locate(p.x_list_ref[i], wrap));
+    owned_bin_[i] = g.index(g.locate(p.bin_point(i), wrap));
     p.image[i] = wrap;
   }
 }
@@ -59,7 +59,7 @@ std::vector<std::int64_t> Decomposition::block_weights(const ParticleStore& p, s
   const BinGrid& g = grid();
   for (std::size_t i = 0; i < p.n_owned(); ++i) {
     Int3 wrap{};
-    const int b = map_.block_of_bin(g.locate(p.x_list_ref[i], wrap));
+    const int b = map_.block_of_bin(g.locate(p.bin_point(i), wrap));
     w[static_cast<std::size_t>(b)] += per_particle + (i < extra.size() ? extra[i] : 0);
   }
   comm_.sum_in_place(w);
@@ -264,7 +264,7 @@ void Decomposition::build_ghosts(ParticleStore& p) {
   }
   MPI_Waitall(static_cast<int>(reqs.size()), reqs.data(), MPI_STATUSES_IGNORE);
   reqs.clear();
-  const std::size_t bytes = packed_size(kGhostBuild) + sizeof(Int3);
+  const std::size_t bytes = packed_size(p, kGhostBuild) + sizeof(Int3);
   std::vector<std::vector<std::byte>> send_buf(nl), recv_buf(nl);
   std::vector<std::byte> packed;
   for (std::size_t l = 0; l < nl; ++l) {
@@ -295,7 +295,7 @@ void Decomposition::build_ghosts(ParticleStore& p) {
     slots.resize(cnt);
     std::iota(slots.begin(), slots.end(), static_cast<std::uint32_t>(next));
     unpack_particles(p, slots, kGhostBuild, recv_buf[l].data());
-    const auto* shifts = reinterpret_cast<const Int3*>(recv_buf[l].data() + cnt * packed_size(kGhostBuild));
+    const auto* shifts = reinterpret_cast<const Int3*>(recv_buf[l].data() + cnt * packed_size(p, kGhostBuild));
     for (std::size_t k = 0; k < cnt; ++k) {
       Int3 sh;
       std::memcpy(&sh, shifts + k, sizeof(Int3));

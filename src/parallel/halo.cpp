@@ -5,7 +5,7 @@
 namespace kerf {
 
 void HaloPlan::update(ParticleStore& p, const Comm& comm) {
-  const std::size_t bytes = packed_size(kGhostUpdate);
+  const std::size_t bytes = packed_size(p, kGhostUpdate);
   std::vector<MPI_Request> reqs;
   reqs.reserve(2 * links.size());
   for (auto& link : links) {

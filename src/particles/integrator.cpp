@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kerf/particles/clump_motion.hpp"
+
 namespace kerf {
 
 namespace {
@@ -17,7 +19,7 @@ double verlet_first_half(ParticleStore& p, double dt, const Vec3& gravity) {
   const std::size_t n = p.n_owned();
   double max_d2 = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (p.flags[i] & kFlagFixed) continue;
+    if (p.flags[i] & (kFlagFixed | kFlagClump)) continue;
     kick(p, i, half_dt, gravity);
     p.x[i] += dt * p.v[i];
     max_d2 = std::max(max_d2, (p.x[i] - p.x_list_ref[i]).squaredNorm());
@@ -29,7 +31,7 @@ void verlet_second_half(ParticleStore& p, double dt, const Vec3& gravity) {
   const double half_dt = 0.5 * dt;
   const std::size_t n = p.n_owned();
   for (std::size_t i = 0; i < n; ++i) {
-    if (p.flags[i] & kFlagFixed) continue;
+    if (p.flags[i] & (kFlagFixed | kFlagClump)) continue;
     kick(p, i, half_dt, gravity);
   }
 }
@@ -45,7 +47,7 @@ void apply_local_damping(ParticleStore& p, double alpha, const Vec3& gravity) {
   const double* const v = p.v.data()->data();
   const double* const w = p.omega.data()->data();
   for (std::size_t i = 0; i < n; ++i) {
-    const double keep = (p.flags[i] & kFlagFixed) ? 0.0 : alpha;
+    const double keep = (p.flags[i] & (kFlagFixed | kFlagClump)) ? 0.0 : alpha;
     for (std::size_t a = 0; a < 3; ++a) {
       const std::size_t k = 3 * i + a;
       f[k] -= keep * std::abs(f[k] + p.mass[i] * gravity[static_cast<int>(a)]) * sign(v[k]);
@@ -57,8 +59,9 @@ void apply_local_damping(ParticleStore& p, double alpha, const Vec3& gravity) {
 double kinetic_energy(const ParticleStore& p) {
   double e = 0.0;
   for (std::size_t i = 0; i < p.n_owned(); ++i)
-    e += 0.5 * p.mass[i] * p.v[i].squaredNorm() + 0.5 / p.inv_inertia[i] * p.omega[i].squaredNorm();
-  return e;
+    if (!p.is_member(i))
+      e += 0.5 * p.mass[i] * p.v[i].squaredNorm() + 0.5 / p.inv_inertia[i] * p.omega[i].squaredNorm();
+  return p.has_clumps() ? e + clump_kinetic_energy(p) : e;
 }
 
 }  // namespace kerf

@@ -6,10 +6,9 @@
 
 namespace kerf {
 
-std::size_t packed_size(unsigned mask) {
-  ParticleStore probe;
+std::size_t packed_size(const ParticleStore& p, unsigned mask) {
   std::size_t bytes = 0;
-  probe.for_each_field([&](const FieldInfo& info, auto& column) {
+  const_cast<ParticleStore&>(p).for_each_field([&](const FieldInfo& info, auto& column) {
     if (info.flags & mask) bytes += sizeof(typename std::decay_t<decltype(column)>::value_type);
   });
   return bytes;
@@ -17,7 +16,7 @@ std::size_t packed_size(unsigned mask) {
 
 void pack_particles(ParticleStore& p, std::span<const std::uint32_t> idx, unsigned mask,
                     std::vector<std::byte>& out) {
-  out.resize(idx.size() * packed_size(mask));
+  out.resize(idx.size() * packed_size(p, mask));
   std::byte* dst = out.data();
   p.for_each_field([&](const FieldInfo& info, auto& column) {
     if (!(info.flags & mask)) return;

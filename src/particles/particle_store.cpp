@@ -1,5 +1,6 @@
 #include "kerf/particles/particle_store.hpp"
 
+#include <algorithm>
 #include <numbers>
 #include <type_traits>
 
@@ -11,10 +12,21 @@ void ParticleStore::resize(std::size_t n) {
   // field start at zero like the scalar ones (a dry run never writes fluid_force).
   for_each_field([n, old](const FieldInfo&, auto& column) {
     column.resize(n);
-    if constexpr (std::is_same_v<typename std::decay_t<decltype(column)>::value_type, Vec3>)
+    using T = typename std::decay_t<decltype(column)>::value_type;
+    if constexpr (std::is_same_v<T, Vec3> || std::is_same_v<T, Vec4>)
       for (std::size_t i = old; i < n; ++i) column[i].setZero();
   });
   if (n_owned_ > n) n_owned_ = n;
+}
+
+void ParticleStore::enable_clumps() {
+  if (clumps_) return;
+  clumps_ = true;
+  const std::size_t n = size();
+  body.assign(n, -1);
+  body_mass.assign(n, 0.0);
+  for (auto* column : {&body_offset, &body_x, &body_v, &body_inertia, &body_x_ref}) column->assign(n, Vec3::Zero());
+  body_q.assign(n, Vec4::Zero());
 }
 
 void ParticleStore::reserve(std::size_t n) {
@@ -39,6 +51,7 @@ std::size_t ParticleStore::add_owned(std::int64_t id, std::int32_t mat, double r
   torque[i].setZero();
   x_list_ref[i] = pos;
   image[i] = Int3{0, 0, 0};
+  if (clumps_) body[i] = -1;
   n_owned_ = i + 1;
   return i;
 }

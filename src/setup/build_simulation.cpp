@@ -266,6 +266,8 @@ void load_particles_from_file(const Deck& deck, Simulation& sim) {
 }
 
 void derive_particle_masses(Simulation& sim) {
+  // A clump member's own sphere mass stands for the body at its contacts (damping, time
+  // step); the body's mass and inertia live in body_mass and body_inertia.
   auto& p = sim.particles;
   for (std::size_t i = 0; i < p.n_owned(); ++i) {
     const double m = sphere_mass(sim.materials[p.material[i]].density, p.radius[i]);
@@ -292,6 +294,11 @@ void finalize_particle_dependent(const Deck& deck, Simulation& sim) {
   }
   sim.max_radius = sim.comm.max(r_max);
   r_sum = sim.comm.sum(r_sum);
+  double reach = 0.0;
+  if (p.has_clumps())
+    for (std::size_t i = 0; i < p.n_owned(); ++i)
+      if (p.is_member(i)) reach = std::max(reach, p.body_offset[i].norm());
+  sim.clump_reach = sim.comm.max(reach);
   if (!(sim.skin > 0.0)) sim.skin = 0.1 * 2.0 * r_sum / static_cast<double>(sim.n_global);
 
   // The critical time is the smallest over particles: each with its material, size and

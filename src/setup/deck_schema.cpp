@@ -204,6 +204,21 @@ void declare_particles(Section& root) {
   g.param("reuse", Type::Bool)
       .default_("true")
       .doc_("reuse OUT/bed.h5 if it was generated with the same settings");
+  Section& c = p.record("clump",
+                        "Rigid clumps for grain shape: at the start of a fresh run each initial sphere "
+                        "becomes a clump inscribed in it, at a random orientation (doc/physics.md "
+                        "\"Clumps\").");
+  c.param("shape", Type::Choice)
+      .choices_({"none", "tetrahedron"})
+      .default_("none")
+      .doc_("none: spheres; tetrahedron: four equal spheres at the corners of a regular tetrahedron");
+  c.param("spacing", Type::Real)
+      .unit_("-")
+      .default_("0.8")
+      .min_(0.1)
+      .max_(1.0)
+      .doc_("centre distance of two members over the member diameter (below 1 they overlap)");
+  c.param("seed", Type::Int).default_("1").non_negative().doc_("seed of the random orientations");
 }
 
 void declare_walls(Section& root) {

@@ -107,3 +107,34 @@ add_test(NAME bonded_restart_from_np2_on_np3
           $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/bonded_cut.yaml)
 set_tests_properties(bonded_restart_from_np2_on_np3 PROPERTIES LABELS mpi FIXTURES_REQUIRED bonded_ranks
   PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+
+# Clumps: the gas_cut scene with every sphere a tetrahedral clump (members binned and
+# migrated by their body's centre, across rank and periodic boundaries) is bit-identical
+# on 1, 2 and 3 ranks, and a restart from 2 ranks on 3 continues it bit-exactly. In a
+# closed periodic box the clumps' total momentum is conserved to round-off on 1 and 3 ranks.
+set(CLUMPS --set particles.clump.shape=tetrahedron --set guards.max_overlap=0.2)
+add_test(NAME clumps_np1
+  COMMAND ${SUPPORT}/run_compare.sh 1 ${WORK}/clumps_np1 - $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/gas_cut.yaml
+          ${CLUMPS})
+set_tests_properties(clumps_np1 PROPERTIES LABELS mpi FIXTURES_SETUP clumps ENVIRONMENT "${KERF_TEST_ENV}"
+  TIMEOUT 300)
+foreach(np 2 3)
+  add_test(NAME clumps_np${np}
+    COMMAND ${SUPPORT}/run_compare.sh ${np} ${WORK}/clumps_np${np} ${WORK}/clumps_np1/checkpoint/ckpt_000000002000.h5
+            $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/gas_cut.yaml ${CLUMPS})
+  set_tests_properties(clumps_np${np} PROPERTIES LABELS mpi FIXTURES_REQUIRED clumps FIXTURES_SETUP clumps_ranks
+    PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+endforeach()
+add_test(NAME clumps_restart_from_np2_on_np3
+  COMMAND ${SUPPORT}/restart_check.sh 3 ${WORK}/clumps_np2 ${WORK}/clumps_restart_np3 1000
+          $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/gas_cut.yaml ${CLUMPS})
+set_tests_properties(clumps_restart_from_np2_on_np3 PROPERTIES LABELS mpi FIXTURES_REQUIRED clumps_ranks
+  PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+foreach(np 1 3)
+  add_test(NAME clump_momentum_np${np}
+    COMMAND bash -c "${SUPPORT}/run_compare.sh ${np} '${WORK}/clump_gas_np${np}' - $<TARGET_FILE:kerf> ${COMPARE} \
+'${DECKS}/clump_gas.yaml' && ${KERF_PY} '${SUPPORT}/clump_momentum_check.py' \
+'${WORK}/clump_gas_np${np}/checkpoint/ckpt_000000001000.h5' '${WORK}/clump_gas_np${np}/checkpoint/ckpt_000000004000.h5' 500")
+  set_tests_properties(clump_momentum_np${np} PROPERTIES LABELS mpi PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}"
+    TIMEOUT 300)
+endforeach()

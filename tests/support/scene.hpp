@@ -9,6 +9,7 @@
 #include "kerf/core/deck.hpp"
 #include "kerf/setup/bond_setup.hpp"
 #include "kerf/setup/build_simulation.hpp"
+#include "kerf/setup/clump_setup.hpp"
 #include "kerf/setup/deck_schema.hpp"
 #include "kerf/setup/particle_input.hpp"
 
@@ -40,6 +41,7 @@ class Scene {
     sim_.next_gid = sim_.n_global;
     derive_particle_masses(sim_);
     configure_bonds(deck_, sim_);
+    make_clumps(deck_, sim_);
     finalize_particle_dependent(deck_, sim_);
     finalize_bonds(deck_, sim_);
     sim_.steps_to_run = requested_steps(deck_, sim_.dt());

@@ -44,9 +44,10 @@ bool same_bytes(ParticleStore& a, std::size_t i, ParticleStore& b, std::size_t j
   return pa && pb && std::memcmp(pa, pb, size) == 0;
 }
 
-std::vector<std::string_view> field_names() {
+std::vector<std::string_view> field_names(bool clumps) {
   std::vector<std::string_view> names;
   ParticleStore probe;
+  if (clumps) probe.enable_clumps();
   probe.for_each_field([&](const FieldInfo& info, auto&) { names.push_back(info.name); });
   return names;
 }
@@ -54,6 +55,7 @@ std::vector<std::string_view> field_names() {
 unsigned field_flags(std::string_view name) {
   unsigned flags = 0;
   ParticleStore probe;
+  probe.enable_clumps();  // the superset of fields
   probe.for_each_field([&](const FieldInfo& info, auto&) {
     if (info.name == name) flags = info.flags;
   });
@@ -69,23 +71,33 @@ const unsigned kMasks[] = {kGhostUpdate,
                            kGhostUpdate | kGhostBuild | kMigrate | kCheckpoint | kOutput};
 
 TEST(Pack, PackedSizeIsSumOfSelectedFieldSizes) {
+  for (const bool clumps : {false, true})
   for (const unsigned mask : kMasks) {
     // Sizes from one particle's worth of each field, selected by the field table flags.
     ParticleStore p;
+    if (clumps) p.enable_clumps();
     p.resize(1);
     std::size_t expected = 0;
     p.for_each_field([&](const FieldInfo& info, auto& column) {
       if (info.flags & mask) expected += sizeof(column[0]);
     });
-    EXPECT_EQ(packed_size(mask), expected) << "mask " << mask;
+    EXPECT_EQ(packed_size(p, mask), expected) << "mask " << mask;
     EXPECT_GT(expected, 0u) << "mask " << mask << " selects no field";
   }
-  EXPECT_EQ(packed_size(0u), 0u);
+  ParticleStore plain, clumped;
+  clumped.enable_clumps();
+  EXPECT_EQ(packed_size(plain, 0u), 0u);
+  // The clump fields travel in migration and checkpoints, and only in stores that have them.
+  EXPECT_GT(packed_size(clumped, kMigrate), packed_size(plain, kMigrate));
+  EXPECT_GT(packed_size(clumped, kCheckpoint), packed_size(plain, kCheckpoint));
+  EXPECT_EQ(packed_size(clumped, kGhostUpdate), packed_size(plain, kGhostUpdate));
 }
 
 TEST(Pack, RoundTripIsBitExactForEveryMask) {
+  for (const bool clumps : {false, true}) {
   constexpr std::size_t n = 37;
   ParticleStore src;
+  if (clumps) src.enable_clumps();
   src.resize(n);
   randomise(src, 1);
   // A subset in scrambled order, as a send list is.
@@ -95,16 +107,18 @@ TEST(Pack, RoundTripIsBitExactForEveryMask) {
   for (const unsigned mask : kMasks) {
     std::vector<std::byte> buf;
     pack_particles(src, idx, mask, buf);
-    ASSERT_EQ(buf.size(), idx.size() * packed_size(mask)) << "mask " << mask;
+    ASSERT_EQ(buf.size(), idx.size() * packed_size(src, mask)) << "mask " << mask;
 
     ParticleStore dst;
+    if (clumps) dst.enable_clumps();
     dst.resize(13);
     randomise(dst, 2);
     ParticleStore before;
+    if (clumps) before.enable_clumps();
     before.resize(13);
     randomise(before, 2);  // an untouched copy of dst
     unpack_particles(dst, slots, mask, buf.data());
-    for (const std::string_view name : field_names()) {
+    for (const std::string_view name : field_names(clumps)) {
       const bool selected = (field_flags(name) & mask) != 0;
       for (std::size_t k = 0; k < idx.size(); ++k) {
         if (selected)
@@ -117,6 +131,7 @@ TEST(Pack, RoundTripIsBitExactForEveryMask) {
       for (const std::size_t other : {std::size_t{2}, std::size_t{4}, std::size_t{6}, std::size_t{8}})
         EXPECT_TRUE(same_bytes(dst, other, before, other, name)) << name << " mask " << mask;
     }
+  }
   }
 }
 
@@ -148,7 +163,7 @@ TEST(Pack, CopyParticlesCopiesOnlyMaskedFields) {
   randomise(before, 4);
   const std::vector<std::uint32_t> src = {0, 1}, dst = {4, 5};
   copy_particles(p, src, dst, kGhostUpdate);
-  for (const std::string_view name : field_names())
+  for (const std::string_view name : field_names(false))
     for (std::size_t k = 0; k < src.size(); ++k) {
       if (field_flags(name) & kGhostUpdate)
         EXPECT_TRUE(same_bytes(p, dst[k], before, src[k], name)) << name;

@@ -93,3 +93,6 @@ set_tests_properties(coupled_restart_np2_on_np3 PROPERTIES LABELS "verification;
 # Bonds through the step loop: single-bond loads and breaks, contact bonds, gap tolerance,
 # joints, strength scatter.
 kerf_gtest(test_bonds SOURCES test_bonds.cpp DEPENDS kerf_engine LABEL verification MPI_MAIN TIMEOUT 300)
+
+# Clumps: mass properties against exact results, rigid-body motion, a clump at rest.
+kerf_gtest(test_clumps SOURCES test_clumps.cpp DEPENDS kerf_engine LABEL verification MPI_MAIN TIMEOUT 300)

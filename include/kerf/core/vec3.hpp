@@ -8,6 +8,7 @@
 namespace kerf {
 
 using Vec3 = Eigen::Vector3d;
+using Vec4 = Eigen::Vector4d;
 using Mat3 = Eigen::Matrix3d;
 using Quat = Eigen::Quaterniond;
 /// Periodic image offset of a particle copy, in box lengths per axis.

@@ -29,7 +29,8 @@ class Decomposition {
   const Box& box() const { return map_.grid().box(); }
   const HaloPlan& halo() const { return halo_; }
 
-  /// Bins of the owned particles from x_list_ref; sets their own periodic image.
+  /// Bins of the owned particles from their bin points (x_list_ref; a clump member's
+  /// body centre); sets their periodic image.
   void bin_owned(ParticleStore& p);
   const std::vector<int>& owned_bin() const { return owned_bin_; }
 

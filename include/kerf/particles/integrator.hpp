@@ -2,7 +2,8 @@
 // Velocity Verlet for translation and rotation of spheres (LAMMPS nve/sphere):
 //   half kick:  v += dt/2 (f/m + g),  omega += dt/2 torque/I
 //   drift:      x += dt v
-// Gravity enters here so that f holds contact forces only.
+// Gravity enters here so that f holds contact forces only. Clump members are moved by
+// clump_motion.hpp instead.
 #include "kerf/particles/particle_store.hpp"
 
 namespace kerf {
@@ -18,7 +19,7 @@ void verlet_second_half(ParticleStore& p, double dt, const Vec3& gravity);
 /// the sign of the matching (half-step) velocity component. Owned, non-fixed particles.
 void apply_local_damping(ParticleStore& p, double alpha, const Vec3& gravity);
 
-/// Kinetic energy (translational + rotational) of the owned particles.
+/// Kinetic energy (translational + rotational) of the owned particles, clumps as bodies.
 double kinetic_energy(const ParticleStore& p);
 
 }  // namespace kerf

@@ -12,8 +12,9 @@
 
 namespace kerf {
 
-/// Bytes one particle occupies when packed with `mask`.
-std::size_t packed_size(unsigned mask);
+/// Bytes one particle of `p` occupies when packed with `mask` (the fields a store has
+/// depend on it: clump fields exist only in runs with clumps).
+std::size_t packed_size(const ParticleStore& p, unsigned mask);
 /// Packs particles idx[0..n) into out (resized to n * packed_size(mask)).
 void pack_particles(ParticleStore& p, std::span<const std::uint32_t> idx, unsigned mask,
                     std::vector<std::byte>& out);

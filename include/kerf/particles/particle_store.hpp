@@ -35,6 +35,7 @@ enum ParticleFlag : std::uint8_t {
   kFlagNone = 0,
   kFlagFixed = 1u << 0,     ///< not integrated (held in place)
   kFlagNoRotate = 1u << 1,  ///< translates but never spins (a sliding block)
+  kFlagClump = 1u << 2,     ///< member of a rigid clump: moved with its body, not alone
 };
 
 class ParticleStore {
@@ -66,6 +67,19 @@ class ParticleStore {
   std::vector<std::int32_t> bonds_initial;  ///< bonds made with this particle at installation
   std::vector<std::int32_t> bonds;          ///< intact bonds now (filled for output)
 
+  // --- rigid clumps: present only after enable_clumps() (particles/clump_motion.hpp) ---
+  // Every member carries its body's state, so a clump migrates, checkpoints and restarts
+  // through the field table like a sphere; all members of a body sit on one rank because
+  // they are binned by the body's centre.
+  std::vector<std::int64_t> body;  ///< clump id of a member, -1 for a free sphere
+  std::vector<Vec3> body_offset;   ///< member centre in the clump's principal frame
+  std::vector<Vec3> body_x;        ///< the clump's centre of mass
+  std::vector<Vec4> body_q;        ///< the clump's orientation (w, x, y, z), body -> world
+  std::vector<Vec3> body_v;        ///< the clump's centre-of-mass velocity
+  std::vector<double> body_mass;
+  std::vector<Vec3> body_inertia;  ///< principal moments of inertia
+  std::vector<Vec3> body_x_ref;    ///< body_x when the lists were built (the bin point)
+
   template <class Visitor>
   void for_each_field(Visitor&& visit) {
     visit(FieldInfo{"gid", kGhostBuild | kMigrate | kCheckpoint | kOutput}, gid);
@@ -86,6 +100,29 @@ class ParticleStore {
     visit(FieldInfo{"fluid_drag", kMigrate | kCheckpoint | kOptional}, fluid_drag);
     visit(FieldInfo{"bonds_initial", kMigrate | kCheckpoint | kOptional | kOutput}, bonds_initial);
     visit(FieldInfo{"bonds", kOutput}, bonds);
+    if (!clumps_) return;
+    visit(FieldInfo{"body", kGhostBuild | kMigrate | kCheckpoint | kOutput}, body);
+    visit(FieldInfo{"body_offset", kMigrate | kCheckpoint}, body_offset);
+    visit(FieldInfo{"body_x", kMigrate | kCheckpoint}, body_x);
+    visit(FieldInfo{"body_q", kMigrate | kCheckpoint}, body_q);
+    visit(FieldInfo{"body_v", kMigrate | kCheckpoint}, body_v);
+    visit(FieldInfo{"body_mass", kMigrate | kCheckpoint}, body_mass);
+    visit(FieldInfo{"body_inertia", kMigrate | kCheckpoint}, body_inertia);
+    visit(FieldInfo{"body_x_ref", kMigrate | kCheckpoint}, body_x_ref);
+  }
+
+  /// Adds the clump fields (a free sphere gets body -1). Call before reading a
+  /// checkpoint of a run with clumps.
+  void enable_clumps();
+  bool has_clumps() const { return clumps_; }
+  bool is_member(std::size_t i) const { return (flags[i] & kFlagClump) != 0; }
+  /// Where a particle is binned for ownership and ghosts: a clump member by its body's
+  /// centre, so the members of a body stay together.
+  const Vec3& bin_point(std::size_t i) const { return is_member(i) ? body_x_ref[i] : x_list_ref[i]; }
+  /// Takes the current positions as the list reference of owned particle i.
+  void set_list_reference(std::size_t i) {
+    x_list_ref[i] = x[i];
+    if (clumps_) body_x_ref[i] = body_x[i];
   }
 
   std::size_t size() const { return gid.size(); }
@@ -116,6 +153,7 @@ class ParticleStore {
 
  private:
   std::size_t n_owned_ = 0;
+  bool clumps_ = false;
 };
 
 /// Separation x_i - x_j of two local particles in this rank's frame: raw positions plus

@@ -111,6 +111,11 @@ struct Simulation {
   int surface_history_stride() const { return contact_history; }
   double skin = 0.0;
   double max_radius = 0.0;  ///< largest particle radius anywhere (bin sizing)
+  /// Largest distance of a clump member's centre from its body's centre (0 without
+  /// clumps): members are binned by the body centre, so bins grow by twice this.
+  double clump_reach = 0.0;
+  /// Bin edge: any two particles that can touch within the skin lie in neighbouring bins.
+  double bin_size() const { return 2.0 * max_radius + skin + 2.0 * clump_reach; }
 
   TimeStepChoice time_step;
   std::int64_t steps_to_run = 0;  ///< this invocation's target step (absolute)

@@ -1,0 +1,9 @@
+# expect: particles.clump.shape: clumps cannot carry bonds, and material 'rock' is bondable
+name: bad
+domain: {lo: [0, 0, 0], hi: [0.0162, 0.0162, 0.0162]}
+gravity: [0, 0, 0]
+time: {steps: 10}
+materials:
+  rock: {density: 2650, youngs_modulus: 5.0e8, poisson_ratio: 0.3, restitution: 0.5, friction: 0.5}
+particles: {source: file, file: ../../data/lattice_4k.csv, material: rock, clump: {shape: tetrahedron}}
+bonds: {model: parallel, modulus: 5.0e8, tensile_strength: 1.0e6, shear_strength: 1.0e6}
