@@ -337,7 +337,8 @@ void Engine::compute_forces(bool advance) {
     std::fill(p.torque.begin(), p.torque.end(), Vec3::Zero());
     dispatch_contact_model(s.model, [&](auto law) {
       using Law = decltype(law);
-      pair_stats_ = compute_pair_forces<Law>(p, s.pair_list, s.pairs, s.box, s.dt(), s.contact_history);
+      pair_stats_ = compute_pair_forces<Law>(p, s.pair_list, s.pairs, s.box, s.dt(), s.contact_history,
+                                             s.bonds.set_friction);
     });
   }
   if (s.bonds.model.enabled) {

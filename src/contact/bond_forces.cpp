@@ -23,7 +23,7 @@ template <class F>
 void for_each_bond(const PairList& list, F&& f) {
   for (std::size_t k = 0; k < list.n_bonds(); ++k) {
     const double* h = list.bond(k);
-    if (h[BondSlot::kState] != 0.0) f(list.bond_row[k], list.partner[list.bond_entry[k]], h);
+    if (h[BondSlot::kState] == BondSlot::kIntact) f(list.bond_row[k], list.partner[list.bond_entry[k]], h);
   }
 }
 
@@ -56,7 +56,7 @@ void install_bonds(ParticleStore& p, PairList& list, const BondModel& model, con
     if (dist - rsum > model.gap_ratio * rsum) return;
     double* h = list.add_bond(e, i);
     const int set = model.set_of(p.x[i], p.x[i] - d);
-    h[BondSlot::kState] = 1.0;
+    h[BondSlot::kState] = BondSlot::kIntact;
     h[BondSlot::kSet] = static_cast<double>(set);
     model.sample_strengths(set, p.gid[i], p.gid[j], h[BondSlot::kTensile], h[BondSlot::kShear]);
     ParallelBondState s;
@@ -169,6 +169,10 @@ BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel
           ++counts.broken;
         }
         std::fill(h, h + BondSlot::kSize, 0.0);
+        if (q.set[l] > 0 && model.joints[static_cast<std::size_t>(q.set[l] - 1)].friction >= 0.0) {
+          h[BondSlot::kState] = BondSlot::kJointMark;  // the crack is the joint: keep its friction
+          h[BondSlot::kSet] = static_cast<double>(q.set[l]);
+        }
         continue;
       }
       h[BondSlot::kNormal] = b.onx[l];
@@ -198,7 +202,7 @@ BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel
 
   for (std::uint32_t k = 0; k < list.n_bonds(); ++k) {
     const double* h = list.bond(k);
-    if (h[BondSlot::kState] == 0.0) continue;  // broken since the list was built
+    if (h[BondSlot::kState] != BondSlot::kIntact) continue;  // broken (since the list was built)
     const std::uint32_t i = list.bond_row[k], j = list.partner[list.bond_entry[k]];
     const int l = b.n++;
     const Vec3 d = pair_separation(p, i, j, box_length, periodic);

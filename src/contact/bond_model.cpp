@@ -51,6 +51,16 @@ void BondModel::sample_strengths(int set, std::int64_t a, std::int64_t b, double
   shear = truncated(pr.shear_mean, pr.shear_sd, rad * std::sin(ang));
 }
 
+std::vector<double> BondModel::set_friction() const {
+  std::vector<double> out(1 + joints.size(), -1.0);
+  bool any = false;
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    out[k + 1] = joints[k].friction;
+    any = any || joints[k].friction >= 0.0;
+  }
+  return any ? out : std::vector<double>{};
+}
+
 void BondModel::derive_constants() {
   constants.clear();
   for (int s = 0; s <= static_cast<int>(joints.size()); ++s) {

@@ -143,7 +143,8 @@ PairListStats build_pair_list(const ParticleStore& p, const BinGrid& grid, doubl
         if (it != records.keys.end() && it->first == ga && it->second == gb) {
           const auto src = records.value(static_cast<std::size_t>(it - records.keys.begin()));
           std::copy(src.begin(), src.begin() + static_cast<std::ptrdiff_t>(contact), list.hist(e));
-          // The bond part's first value is its state: 0 = no bond.
+          // The bond part's first value is its state: 0 = no bond (an intact bond or a
+          // joint mark gets a slot).
           if (list.bond_stride > 0 && src[contact] != 0.0)
             std::copy(src.begin() + static_cast<std::ptrdiff_t>(contact), src.end(),
                       list.add_bond(e, list.order[k]));

@@ -94,6 +94,10 @@ void configure_bonds(const Deck& deck, Simulation& sim) {
     set.spacing = j.real("spacing");
     set.count = static_cast<int>(j.integer("count"));
     set.properties = read_properties(j, &run.model.intact);
+    set.friction = j.real("friction");
+    if (set.friction < 0.0 && set.friction != -1.0)
+      throw InputError(j.key_path("friction"), "a friction coefficient >= 0, or -1 for the materials' (got " +
+                                                   fmt(set.friction) + ")");
     run.model.joints.push_back(set);
   }
   const auto regions = b.items("damage_regions");
@@ -112,6 +116,7 @@ void configure_bonds(const Deck& deck, Simulation& sim) {
   }
   sim.pair_history_stride = sim.contact_history + BondSlot::kSize;
   run.model.derive_constants();
+  run.set_friction = run.model.set_friction();
   run.install_pending = true;
 
   // Contact history from sample preparation (made without bonds) gets the wider line.

@@ -519,6 +519,13 @@ void declare_bonds(Section& root) {
   j.param("origin", Type::Vec3).unit_("m").default_("[0, 0, 0]").doc_("a point on the first plane");
   j.param("spacing", Type::Real).unit_("m").required_().positive().doc_("distance between planes");
   j.param("count", Type::Int).default_("1").min_(1).doc_("number of planes");
+  j.param("friction", Type::Real)
+      .unit_("-")
+      .default_("-1")
+      .min_(-1.0)
+      .doc_(
+          "friction coefficient of the contacts across the joint, bonded or after the bond broke; "
+          "-1 = the materials'");
   declare_bond_strengths(j, true);
   j.param("modulus", Type::Real)
       .unit_("Pa")

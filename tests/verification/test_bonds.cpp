@@ -192,6 +192,46 @@ TEST(Bonds, JointSetGivesCrossingBondsItsStrength) {
   EXPECT_EQ(pair.events()[0].set, 1);
 }
 
+/// Sphere 0 pressed into sphere 1 by `overlap`, then orbiting it in the x-y plane at
+/// `speed` (the overlap held) for `arc` of path; returns |F_t| / F_n of the contact on
+/// sphere 0 at the end.
+double sliding_friction_ratio(Pair& pair, double overlap, double speed, double arc) {
+  const double dt = pair.scene.dt();
+  const int press = 100;
+  for (int k = 0; k < press; ++k) pair.step(Vec3(overlap / (press * dt), 0, 0), Vec3::Zero());
+  const auto steps = static_cast<int>(arc / (speed * dt));
+  for (int k = 0; k < steps; ++k) {
+    const Vec3 r = pair.p().x[0] - pair.p().x[1];
+    pair.step(speed * Vec3(-r.y(), r.x(), 0).normalized(), Vec3::Zero());
+    // Held spheres never trigger the displacement criterion: rebuild by hand, so the
+    // pair's history goes through records and back as after any rebuild.
+    if (k == steps / 2) pair.scene.engine().force_rebuild();
+  }
+  const Vec3 n = (pair.p().x[0] - pair.p().x[1]).normalized();
+  const Vec3 f = pair.p().f[0];
+  const double fn = f.dot(n);
+  return (f - fn * n).norm() / fn;
+}
+
+// A joint with a friction of its own: the contact across it slides at that friction
+// once its bond has broken, also after list rebuilds (the pair keeps a joint mark in its
+// bond slot); without the key the materials' friction (0.5) applies.
+TEST(Bonds, JointFrictionGovernsTheContactAcrossTheJointAfterTheBreak) {
+  const std::string joint =
+      ", joints: [{normal: [1, 0, 0], origin: [0, 0, 0], spacing: 0.001, tensile_strength: 1.0e3, "
+      "shear_strength: 1.0e3";
+  for (const double mu : {0.1, -1.0}) {
+    const std::string extra = joint + (mu >= 0 ? ", friction: " + std::to_string(mu) : std::string()) + "}]";
+    Pair pair(deck("contact", extra));
+    ASSERT_EQ(pair.scene.sim().bonds.initial, 1);
+    const double ratio = sliding_friction_ratio(pair, 2e-5, 0.25, 3e-4);
+    EXPECT_EQ(pair.bonds(), 0.0);
+    ASSERT_EQ(pair.events().size(), 1u);
+    EXPECT_EQ(pair.scene.sim().rebuilds, 2);  // the mark travelled through a rebuild
+    EXPECT_NEAR(ratio, mu >= 0 ? mu : 0.5, 1e-9) << "joint friction " << mu;
+  }
+}
+
 TEST(BondModel, StrengthScatterHasTheRequestedMeanAndDeviationAndIsReproducible) {
   BondModel m;
   m.intact.tensile_mean = 10e6;

@@ -47,11 +47,16 @@ struct JointSet {
   double spacing = 0.0;
   int count = 1;
   BondProperties properties;
+  /// Friction coefficient of contacts across the joint, bonded or broken; < 0: the
+  /// materials' (the pair then forgets the joint when its bond breaks).
+  double friction = -1.0;
 };
 
 /// Offsets of the bond state inside a pair's history line (after the contact law's part).
 struct BondSlot {
-  static constexpr int kState = 0;                ///< 1: intact bond; 0: none (never made, or broken)
+  /// 1: intact bond; 0: none (never made, or broken); -1 (kJointMark): broken, but the
+  /// pair keeps its joint set (kSet) for the joint's friction.
+  static constexpr int kState = 0;
   static constexpr int kSet = 1;                  ///< 0: intact rock; k >= 1: joint set k-1
   static constexpr int kTensile = 2, kShear = 3;  ///< this bond's sampled strengths [Pa]
   static constexpr int kNormal = 4;               ///< 3: unit normal from b to a
@@ -62,6 +67,7 @@ struct BondSlot {
   static constexpr int kRegions = 15;  ///< bit k: the centre was in damage region k when made
   static constexpr int kSize = 16;
   static constexpr int kMaxRegions = 52;  ///< bits a double holds exactly
+  static constexpr double kIntact = 1.0, kJointMark = -1.0;
 };
 
 struct BondModel {
@@ -95,6 +101,9 @@ struct BondModel {
     out.friction_tangent = c.tan_phi;
     return out;
   }
+  /// Per set (0 intact rock, k joint set k-1): the friction of contacts across it, or -1
+  /// for the materials'. Empty when no joint set has a friction of its own.
+  std::vector<double> set_friction() const;
   /// Fills `constants` from the properties (after the sets and the type are known).
   void derive_constants();
   /// Largest normal stiffness kn Abar of a bond between two particles of radius r (for

@@ -17,6 +17,9 @@ inline constexpr int kContactLanes = 16;
 struct ContactFeatures {
   bool cohesion = false;
   bool rolling = false;
+  /// A pair marked with a joint set (bonds.joints[].friction) slides at that friction
+  /// (particle pairs only).
+  bool joint_friction = false;
 };
 inline constexpr int kRollingHistory = 3;
 

@@ -7,7 +7,9 @@
 // the same floating-point operations on every rank that holds the pair.
 #include <algorithm>
 #include <cmath>
+#include <span>
 
+#include "kerf/contact/bond_model.hpp"
 #include "kerf/contact/contact_batch.hpp"
 #include "kerf/contact/contact_kinematics.hpp"
 #include "kerf/contact/pair_coeffs.hpp"
@@ -74,7 +76,8 @@ inline void pair_kinematics(PairLanes<W>& q, ContactBatch<W>& b) {
 /// compute_pair_forces with the optional contact parts F compiled in.
 template <class Law, ContactFeatures F>
 PairForceStats compute_pair_forces_with(ParticleStore& p, PairList& list, const PairTable& table,
-                                        const Box& box, double dt) {
+                                        const Box& box, double dt,
+                                        std::span<const double> set_friction = {}) {
   // The contact law's part of a pair's history line: the tangential spring, then the
   // rolling torque with F.rolling. Anything after it (a bond) is not the law's.
   constexpr int kContactPart = Law::kHistorySize + (F.rolling ? kRollingHistory : 0);
@@ -108,6 +111,9 @@ PairForceStats compute_pair_forces_with(ParticleStore& p, PairList& list, const 
   std::uint32_t row_i = 0;
   bool row_open = false;
   Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+  // With joint friction: the next bond slot (bond_entry ascends with the pair index).
+  std::size_t slot = 0;
+  const std::size_t n_slots = list.n_bonds();
 
   auto scatter = [&]() {
     detail::pair_kinematics(q, b);
@@ -211,6 +217,13 @@ PairForceStats compute_pair_forces_with(ParticleStore& p, PairList& list, const 
       q.e[l] = e;
       const PairCoeffs& c = table(mi_id, mat[j]);
       b.set_coeffs(l, c);
+      if constexpr (F.joint_friction) {
+        while (slot < n_slots && list.bond_entry[slot] < e) ++slot;
+        if (slot < n_slots && list.bond_entry[slot] == e) {
+          const double mu = set_friction[static_cast<std::size_t>(list.bond(slot)[BondSlot::kSet])];
+          if (mu >= 0.0) b.friction[l] = mu;
+        }
+      }
       b.template set_features<F>(l, c, h + Law::kHistorySize);
       if constexpr (F.rolling) {
         b.wx[l] = wi.x() - w[j].x();
@@ -242,16 +255,23 @@ PairForceStats compute_pair_forces_with(ParticleStore& p, PairList& list, const 
 /// the first contact_history doubles of a line, of listed pairs that are not in contact.
 /// contact_history says whether the run carries rolling resistance (Simulation's
 /// contact_history); cohesion is compiled in only where some pair is cohesive.
+/// set_friction (BondModel::set_friction, empty: none) gives the pairs with a bond slot
+/// of a joint set, intact or a joint mark, that joint's friction.
 ///
 /// Pairs in contact are gathered into batches of kContactLanes, evaluated lane-wise
 /// (vectorised), then scattered in list order: each particle still sums its pair forces
 /// in partner-gid order, whatever the batch boundaries (which differ between ranks).
 template <class Law>
 PairForceStats compute_pair_forces(ParticleStore& p, PairList& list, const PairTable& table, const Box& box,
-                                   double dt, int contact_history) {
+                                   double dt, int contact_history,
+                                   std::span<const double> set_friction = {}) {
   const ContactFeatures features{table.cohesive(), contact_history > Law::kHistorySize};
   return dispatch_features(features, [&](auto tag) {
-    return compute_pair_forces_with<Law, decltype(tag)::value>(p, list, table, box, dt);
+    constexpr ContactFeatures F = decltype(tag)::value;
+    if (!set_friction.empty())
+      return compute_pair_forces_with<Law, ContactFeatures{F.cohesion, F.rolling, true}>(p, list, table, box,
+                                                                                         dt, set_friction);
+    return compute_pair_forces_with<Law, F>(p, list, table, box, dt);
   });
 }
 

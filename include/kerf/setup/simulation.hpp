@@ -86,8 +86,9 @@ struct DamageRegion {
 /// damage is measured against, and this rank's breaks not yet written.
 struct BondRun {
   BondModel model;
-  bool install_pending = false;  ///< make the bonds at the start (not on restart)
-  std::int64_t initial = 0;      ///< bonds made at installation (all ranks)
+  std::vector<double> set_friction;  ///< model.set_friction(): empty without joint friction
+  bool install_pending = false;      ///< make the bonds at the start (not on restart)
+  std::int64_t initial = 0;          ///< bonds made at installation (all ranks)
   std::vector<DamageRegion> regions;
   double local_bonds = 0.0;        ///< this rank's intact bonds after the last step
   std::vector<CrackEvent> events;  ///< breaks recorded on this rank, not yet written
