@@ -135,7 +135,9 @@ void report_start(const Simulation& sim, Engine& engine, bool resumed) {
     << "  case        " << sim.name << (resumed ? " (resumed at step " + std::to_string(sim.step) + ")" : "")
     << "\n"
     << "  particles   " << sim.n_global
-    << (sim.particles.has_clumps() ? " (members of " + std::to_string(sim.n_global / 4) + " tetrahedral clumps)" : "")
+    << (sim.particles.has_clumps()
+            ? " (members of " + std::to_string(sim.n_global / 4) + " tetrahedral clumps)"
+            : "")
     << ", largest radius " << sim.max_radius << " m\n"
     << "  contact     " << contact_model_name(sim.model) << ", skin " << sim.skin << " m\n"
     << "  time step   " << sim.dt() << " s = " << sim.time_step.fraction << " of the "

@@ -295,7 +295,8 @@ void Decomposition::build_ghosts(ParticleStore& p) {
     slots.resize(cnt);
     std::iota(slots.begin(), slots.end(), static_cast<std::uint32_t>(next));
     unpack_particles(p, slots, kGhostBuild, recv_buf[l].data());
-    const auto* shifts = reinterpret_cast<const Int3*>(recv_buf[l].data() + cnt * packed_size(p, kGhostBuild));
+    const auto* shifts =
+        reinterpret_cast<const Int3*>(recv_buf[l].data() + cnt * packed_size(p, kGhostBuild));
     for (std::size_t k = 0; k < cnt; ++k) {
       Int3 sh;
       std::memcpy(&sh, shifts + k, sizeof(Int3));

@@ -42,7 +42,8 @@ MassProperties union_mass_properties(const SphereUnion& shape, int n) {
       chords.clear();
       for (std::size_t k = 0; k < shape.centres.size(); ++k) {
         const Vec3& c = shape.centres[k];
-        const double h2 = shape.radii[k] * shape.radii[k] - (x - c.x()) * (x - c.x()) - (y - c.y()) * (y - c.y());
+        const double h2 =
+            shape.radii[k] * shape.radii[k] - (x - c.x()) * (x - c.x()) - (y - c.y()) * (y - c.y());
         if (h2 > 0.0) chords.emplace_back(c.z() - std::sqrt(h2), c.z() + std::sqrt(h2));
       }
       if (chords.empty()) continue;

@@ -25,7 +25,8 @@ void ParticleStore::enable_clumps() {
   const std::size_t n = size();
   body.assign(n, -1);
   body_mass.assign(n, 0.0);
-  for (auto* column : {&body_offset, &body_x, &body_v, &body_inertia, &body_x_ref}) column->assign(n, Vec3::Zero());
+  for (auto* column : {&body_offset, &body_x, &body_v, &body_inertia, &body_x_ref})
+    column->assign(n, Vec3::Zero());
   body_q.assign(n, Vec4::Zero());
 }
 

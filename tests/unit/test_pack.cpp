@@ -72,18 +72,18 @@ const unsigned kMasks[] = {kGhostUpdate,
 
 TEST(Pack, PackedSizeIsSumOfSelectedFieldSizes) {
   for (const bool clumps : {false, true})
-  for (const unsigned mask : kMasks) {
-    // Sizes from one particle's worth of each field, selected by the field table flags.
-    ParticleStore p;
-    if (clumps) p.enable_clumps();
-    p.resize(1);
-    std::size_t expected = 0;
-    p.for_each_field([&](const FieldInfo& info, auto& column) {
-      if (info.flags & mask) expected += sizeof(column[0]);
-    });
-    EXPECT_EQ(packed_size(p, mask), expected) << "mask " << mask;
-    EXPECT_GT(expected, 0u) << "mask " << mask << " selects no field";
-  }
+    for (const unsigned mask : kMasks) {
+      // Sizes from one particle's worth of each field, selected by the field table flags.
+      ParticleStore p;
+      if (clumps) p.enable_clumps();
+      p.resize(1);
+      std::size_t expected = 0;
+      p.for_each_field([&](const FieldInfo& info, auto& column) {
+        if (info.flags & mask) expected += sizeof(column[0]);
+      });
+      EXPECT_EQ(packed_size(p, mask), expected) << "mask " << mask;
+      EXPECT_GT(expected, 0u) << "mask " << mask << " selects no field";
+    }
   ParticleStore plain, clumped;
   clumped.enable_clumps();
   EXPECT_EQ(packed_size(plain, 0u), 0u);
@@ -95,43 +95,43 @@ TEST(Pack, PackedSizeIsSumOfSelectedFieldSizes) {
 
 TEST(Pack, RoundTripIsBitExactForEveryMask) {
   for (const bool clumps : {false, true}) {
-  constexpr std::size_t n = 37;
-  ParticleStore src;
-  if (clumps) src.enable_clumps();
-  src.resize(n);
-  randomise(src, 1);
-  // A subset in scrambled order, as a send list is.
-  const std::vector<std::uint32_t> idx = {5, 0, 36, 17, 17, 2, 30, 11};
-  // Where they land in the receiving store: also scrambled, distinct.
-  const std::vector<std::uint32_t> slots = {3, 9, 0, 12, 7, 1, 5, 10};
-  for (const unsigned mask : kMasks) {
-    std::vector<std::byte> buf;
-    pack_particles(src, idx, mask, buf);
-    ASSERT_EQ(buf.size(), idx.size() * packed_size(src, mask)) << "mask " << mask;
+    constexpr std::size_t n = 37;
+    ParticleStore src;
+    if (clumps) src.enable_clumps();
+    src.resize(n);
+    randomise(src, 1);
+    // A subset in scrambled order, as a send list is.
+    const std::vector<std::uint32_t> idx = {5, 0, 36, 17, 17, 2, 30, 11};
+    // Where they land in the receiving store: also scrambled, distinct.
+    const std::vector<std::uint32_t> slots = {3, 9, 0, 12, 7, 1, 5, 10};
+    for (const unsigned mask : kMasks) {
+      std::vector<std::byte> buf;
+      pack_particles(src, idx, mask, buf);
+      ASSERT_EQ(buf.size(), idx.size() * packed_size(src, mask)) << "mask " << mask;
 
-    ParticleStore dst;
-    if (clumps) dst.enable_clumps();
-    dst.resize(13);
-    randomise(dst, 2);
-    ParticleStore before;
-    if (clumps) before.enable_clumps();
-    before.resize(13);
-    randomise(before, 2);  // an untouched copy of dst
-    unpack_particles(dst, slots, mask, buf.data());
-    for (const std::string_view name : field_names(clumps)) {
-      const bool selected = (field_flags(name) & mask) != 0;
-      for (std::size_t k = 0; k < idx.size(); ++k) {
-        if (selected)
-          EXPECT_TRUE(same_bytes(dst, slots[k], src, idx[k], name)) << name << " mask " << mask;
-        else
-          EXPECT_TRUE(same_bytes(dst, slots[k], before, slots[k], name))
-              << name << " changed but not in mask " << mask;
+      ParticleStore dst;
+      if (clumps) dst.enable_clumps();
+      dst.resize(13);
+      randomise(dst, 2);
+      ParticleStore before;
+      if (clumps) before.enable_clumps();
+      before.resize(13);
+      randomise(before, 2);  // an untouched copy of dst
+      unpack_particles(dst, slots, mask, buf.data());
+      for (const std::string_view name : field_names(clumps)) {
+        const bool selected = (field_flags(name) & mask) != 0;
+        for (std::size_t k = 0; k < idx.size(); ++k) {
+          if (selected)
+            EXPECT_TRUE(same_bytes(dst, slots[k], src, idx[k], name)) << name << " mask " << mask;
+          else
+            EXPECT_TRUE(same_bytes(dst, slots[k], before, slots[k], name))
+                << name << " changed but not in mask " << mask;
+        }
+        // Slots not written keep their bytes.
+        for (const std::size_t other : {std::size_t{2}, std::size_t{4}, std::size_t{6}, std::size_t{8}})
+          EXPECT_TRUE(same_bytes(dst, other, before, other, name)) << name << " mask " << mask;
       }
-      // Slots not written keep their bytes.
-      for (const std::size_t other : {std::size_t{2}, std::size_t{4}, std::size_t{6}, std::size_t{8}})
-        EXPECT_TRUE(same_bytes(dst, other, before, other, name)) << name << " mask " << mask;
     }
-  }
   }
 }
 

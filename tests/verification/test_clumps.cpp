@@ -142,7 +142,7 @@ TEST(ClumpMotion, FreeAsymmetricTopKeepsAngularMomentumAndShape) {
     clump_second_half(p, dt, Vec3::Zero(), 0.0);
   }
   EXPECT_NEAR((angular_momentum(p) - L0).norm() / L0.norm(), 0.0, 1e-10);  // round-off only
-  EXPECT_NEAR(clump_kinetic_energy(p) / e0, 1.0, 1e-5);  // 1.3e-7 measured
+  EXPECT_NEAR(clump_kinetic_energy(p) / e0, 1.0, 1e-5);                    // 1.3e-7 measured
   EXPECT_NEAR((p.x[0] - p.x[1]).norm(), d01, 1e-12);
   EXPECT_NEAR((p.x[1] - p.x[2]).norm(), d12, 1e-12);
   // The centre drifts at the body velocity.
@@ -199,7 +199,6 @@ TEST(ClumpScene, TetrahedronComesToRestOnAFace) {
   EXPECT_EQ(touching, 3);
 }
 
-
 /// The deck of one clump of material `sand` (friction mu) over a floor at z = 0.
 std::string floor_deck(double mu, double damping) {
   std::ostringstream d;
@@ -219,14 +218,15 @@ std::string floor_deck(double mu, double damping) {
 
 /// Turns the (single) clump so that members 0, 1, 2 face the floor, just touching it, at rest.
 void set_face_down(ParticleStore& p) {
-  const Vec3 n = (p.body_offset[1] - p.body_offset[0]).cross(p.body_offset[2] - p.body_offset[0]).normalized();
+  const Vec3 n =
+      (p.body_offset[1] - p.body_offset[0]).cross(p.body_offset[2] - p.body_offset[0]).normalized();
   const Vec3 out = n.dot(p.body_offset[0] - p.body_offset[3]) > 0 ? n : Vec3(-n);
   // The rotation taking `out` to -z (Quat::FromTwoVectors would do, but its SVD
   // fallback trips a false maybe-uninitialized warning of GCC 12 with AVX-512).
   const Vec3 down(0, 0, -1), axis = out.cross(down);
-  const Quat q = axis.norm() < 1e-12 ? (out.dot(down) > 0 ? Quat::Identity() : Quat(0, 1, 0, 0))
-                                     : Quat(Eigen::AngleAxisd(std::atan2(axis.norm(), out.dot(down)),
-                                                              axis.normalized()));
+  const Quat q = axis.norm() < 1e-12
+                     ? (out.dot(down) > 0 ? Quat::Identity() : Quat(0, 1, 0, 0))
+                     : Quat(Eigen::AngleAxisd(std::atan2(axis.norm(), out.dot(down)), axis.normalized()));
   const double r = p.radius[0];
   const double height = r + out.dot(p.body_offset[0]);
   for (std::size_t i = 0; i < 4; ++i) {
