@@ -17,16 +17,21 @@ namespace kerf {
 
 namespace {
 
+// Surface poses of the current lists: prescribed surfaces at list_time, servo walls where
+// they were at the last list build.
 std::vector<Vec3> list_offsets(const Simulation& sim) {
   std::vector<Vec3> out;
   for (const auto& s : sim.surfaces) out.push_back(s->kinematics().offset(sim.list_time));
+  for (const ServoWall& w : sim.servos) out[w.surface] = w.list_offset;
   return out;
 }
 
 double max_tool_shift(const Simulation& sim) {
   double shift = 0.0;
   for (const auto& s : sim.surfaces)
-    shift = std::max(shift, (s->offset() - s->kinematics().offset(sim.list_time)).norm());
+    if (!s->servo_held())
+      shift = std::max(shift, (s->offset() - s->kinematics().offset(sim.list_time)).norm());
+  for (const ServoWall& w : sim.servos) shift = std::max(shift, (w.offset - w.list_offset).norm());
   return shift;
 }
 
@@ -78,6 +83,7 @@ void Engine::start() {
   rebuild(true);
   if (sim_.bonds.install_pending) install_bonds_now();
   compute_forces(false);
+  control_servos();
   accumulate_surface_sums();
   sums_ = SurfaceSums{};
 }
@@ -132,6 +138,7 @@ StepFlags Engine::step(bool want_progress) {
     }
     if (std::isnan(max_d2)) nan_found = true;
     for (auto& surf : s.surfaces) surf->set_time(t_new);
+    for (ServoWall& w : s.servos) advance_servo_wall(w, *s.surfaces[w.surface], dt);
   }
 
   // One reduction per step carries the rebuild criterion, the guards and the progress wish.
@@ -155,6 +162,7 @@ StepFlags Engine::step(bool want_progress) {
     s.decomp.update_ghosts(s.particles);
   }
   compute_forces(true);
+  control_servos();
   {
     ScopedPhase ph(timers_, Phase::Integrate);
     if (s.local_damping > 0.0) apply_local_damping(s.particles, s.local_damping, s.gravity);
@@ -255,6 +263,7 @@ void Engine::apply_due_maintenance() {
     }
     p.x_list_ref[i] = p.x[i];
   }
+  for (ServoWall& w : s.servos) w.list_offset = w.offset;
   std::int64_t gone = 0;
   if (any_gone) {
     gone = static_cast<std::int64_t>(std::count(keep.begin(), keep.end(), 0));
@@ -361,6 +370,47 @@ void Engine::compute_forces(bool advance) {
     const Vec3 per_volume = -s.fluid.water_density * s.gravity;
     for (std::size_t i = 0; i < p.n_owned(); ++i)
       p.f[i] += (4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i]) * per_volume;
+  }
+}
+
+void Engine::control_servos() {
+  Simulation& s = sim_;
+  if (s.servos.empty()) return;
+  std::vector<std::byte> bytes;
+  {
+    ScopedPhase ph(timers_, Phase::Walls);
+    std::vector<ServoContact> mine;
+    dispatch_contact_model(s.model, [&](auto law) {
+      collect_servo_contacts<decltype(law)>(s.particles, s.surfaces, s.surface_lists, s.pairs, s.servos,
+                                            s.dt(), s.contact_history, mine);
+    });
+    bytes.resize(mine.size() * sizeof(ServoContact));
+    if (!mine.empty()) std::memcpy(bytes.data(), mine.data(), bytes.size());
+  }
+  std::vector<std::byte> all;
+  {
+    ScopedPhase ph(timers_, Phase::Comm);
+    all = s.comm.all_gather(bytes);
+  }
+  ScopedPhase ph(timers_, Phase::Walls);
+  std::vector<ServoContact> contacts(all.size() / sizeof(ServoContact));
+  if (!contacts.empty()) std::memcpy(contacts.data(), all.data(), contacts.size() * sizeof(ServoContact));
+  sum_servo_contacts(std::move(contacts), s.servos);
+  const double reach = s.box.length().maxCoeff();
+  for (ServoWall& w : s.servos) {
+    update_servo_velocity(w, s.surfaces, s.dt(), s.time);
+    // The same numbers on every rank: all ranks throw together.
+    if (!std::isfinite(w.force) || !(w.offset.norm() <= reach)) {
+      std::ostringstream msg;
+      msg.precision(6);
+      const Surface& surf = *s.surfaces[w.surface];
+      msg << "step " << s.step << " (t = " << s.time << " s): servo wall '" << surf.name() << "' ("
+          << surf.key_path() << ".servo) has moved " << w.offset.norm() << " m from its deck position (force "
+          << w.force << " N, " << w.contacts
+          << " contacts): farther than the domain is long, nothing holds it "
+          << "(no particles in front of it, or servo.stress too high for the specimen)";
+      throw GuardError(msg.str());
+    }
   }
 }
 

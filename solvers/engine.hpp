@@ -63,6 +63,9 @@ class Engine {
   /// the current state.
   void compute_forces(bool advance);
   void install_bonds_now();
+  /// Servo walls: their contacts' force summed over ranks in gid order, the velocity of
+  /// the next step (servo_wall.hpp); a wall that runs off stops the run (GuardError).
+  void control_servos();
   /// Every fluid.interval steps in darcy mode: coarse-grain, solve, held forces.
   void exchange_pore_water();
   void apply_due_maintenance();

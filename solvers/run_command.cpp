@@ -314,6 +314,12 @@ int run_command(const RunOptions& opts) {
       for (std::size_t k = 0; k < sim.bonds.regions.size(); ++k)
         sim.bonds.regions[k].initial = meta.region_bonds_initial[k];
     }
+    if (meta.servo_state.size() != sim.servos.size() * ServoWall::kStateSize)
+      throw InputError("walls", "the checkpoint " + restart.string() + " holds the state of " +
+                                    std::to_string(meta.servo_state.size() / ServoWall::kStateSize) +
+                                    " servo wall(s), the deck has " + std::to_string(sim.servos.size()) +
+                                    ": restart with the walls of the run that wrote it");
+    restore_servo_state(meta.servo_state, sim.servos, sim.surfaces);
     finalize_particle_dependent(deck, sim);
     finalize_bonds(deck, sim);
     if (sim.dt() != meta.dt) {

@@ -44,9 +44,10 @@ std::vector<std::string> RunOutput::series_columns() const {
                                 "rebuilds"};
   for (const auto& s : sim_.surfaces) {
     const std::string& n = s->name();
-    if (s->is_tool())
+    if (s->is_tool() || s->servo_held())
       for (const char* a : {"_dx", "_dy", "_dz"}) c.push_back(n + a);
     for (const char* a : {"_fx", "_fy", "_fz"}) c.push_back(n + a);
+    if (s->servo_held()) c.push_back(n + "_area");
     if (s->is_tool()) {
       for (const char* a : {"_tx", "_ty", "_tz"}) c.push_back(n + a);
       c.push_back(n + "_power");
@@ -107,9 +108,12 @@ void RunOutput::write_series_row() {
     double f[3];
     for (int d = 0; d < 3; ++d) f[d] = buf[3 + 6 * k + static_cast<std::size_t>(d)] + water[d];
     const double* t = &buf[3 + 6 * k + 3];
-    if (s.is_tool())
+    if (s.is_tool() || s.servo_held())
       for (int d = 0; d < 3; ++d) row.push_back(s.offset()[d]);
     for (int d = 0; d < 3; ++d) row.push_back(f[d]);
+    if (s.servo_held())
+      for (const ServoWall& w : sim_.servos)
+        if (w.surface == k) row.push_back(servo_area(w, sim_.surfaces));
     if (s.is_tool()) {
       for (int d = 0; d < 3; ++d) row.push_back(t[d]);
       // Power the tool delivers to the particles: -(force on tool) . velocity.
@@ -293,6 +297,7 @@ void RunOutput::write_checkpoint_now(const std::filesystem::path& file) {
   meta.rebuilds = sim_.rebuilds;
   meta.deck_yaml = deck_yaml_;
   meta.version = version();
+  meta.servo_state = servo_state(sim_.servos);
   if (sim_.bonds.model.enabled) {
     // Breaks up to this step are on disk before a restart could begin from it.
     write_cracks();

@@ -171,6 +171,9 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   }
   const Vec3 gravity = sim.gravity;
   sim.gravity = Vec3::Zero();
+  // Servo walls stand at their deck poses while the bed forms (the servo starts with the run).
+  std::vector<ServoWall> servos;
+  std::swap(servos, sim.servos);
   Engine engine(sim);
   engine.start();
   const double dt = sim.dt();
@@ -223,6 +226,7 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   p.clear_ghosts();
   sim.pair_list.clear();
   sim.surfaces.resize(n_deck_surfaces);
+  std::swap(servos, sim.servos);
   for (auto& [k, tool] : tools)
     sim.surfaces.insert(sim.surfaces.begin() + static_cast<std::ptrdiff_t>(k), std::move(tool));
   sim.surface_lists.clear();

@@ -25,7 +25,7 @@ kerf_add_module(neighbor
   DEPENDS kerf_particles)
 
 kerf_add_module(geometry
-  SOURCES geometry/surface.cpp geometry/surface_contacts.cpp
+  SOURCES geometry/surface.cpp geometry/surface_contacts.cpp geometry/servo_wall.cpp
   DEPENDS kerf_contact)
 
 kerf_add_module(io
@@ -34,7 +34,7 @@ kerf_add_module(io
 
 kerf_add_module(setup
   SOURCES setup/deck_schema.cpp setup/build_simulation.cpp setup/particle_input.cpp
-          setup/sample_generator.cpp setup/fluid_setup.cpp setup/bond_setup.cpp
+          setup/sample_generator.cpp setup/fluid_setup.cpp setup/bond_setup.cpp setup/servo_setup.cpp
   DEPENDS kerf_geometry kerf_neighbor kerf_parallel kerf_io kerf_coupling)
 vtk_module_autoinit(TARGETS kerf_io MODULES ${VTK_LIBRARIES})
 

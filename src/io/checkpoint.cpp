@@ -305,6 +305,17 @@ void write_attribute(const H5File& f, const char* name, const std::string& value
   f.check(H5Awrite(attr.get(), type.get(), &text), std::string("write attribute ") + name);
 }
 
+/// A 1-D array of doubles (small per-run state such as the servo walls').
+void write_attribute(const H5File& f, const char* name, const std::vector<double>& values) {
+  const hsize_t n = values.size();
+  H5Id space = f.checked(H5Screate_simple(1, &n, nullptr), H5Sclose, "create an array space");
+  H5Id attr = f.checked(
+      H5Acreate2(f.file.get(), name, H5Scalar<double>::file(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+      H5Aclose, std::string("create attribute ") + name);
+  f.check(H5Awrite(attr.get(), H5Scalar<double>::mem(), values.data()),
+          std::string("write attribute ") + name);
+}
+
 H5Id open_attribute(const H5File& f, const char* name) {
   if (H5Aexists(f.file.get(), name) <= 0) f.fail(std::string("missing attribute ") + name);
   return f.checked(H5Aopen(f.file.get(), name, H5P_DEFAULT), H5Aclose, std::string("open attribute ") + name);
@@ -316,6 +327,18 @@ S read_attribute(const H5File& f, const char* name) {
   S value{};
   f.check(H5Aread(attr.get(), H5Scalar<S>::mem(), &value), std::string("read attribute ") + name);
   return value;
+}
+
+std::vector<double> read_double_array_attribute(const H5File& f, const char* name) {
+  H5Id attr = open_attribute(f, name);
+  H5Id space = f.checked(H5Aget_space(attr.get()), H5Sclose, std::string("get the space of ") + name);
+  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  if (n < 0) f.fail(std::string("cannot size attribute ") + name);
+  std::vector<double> values(static_cast<std::size_t>(n));
+  if (n > 0)
+    f.check(H5Aread(attr.get(), H5Scalar<double>::mem(), values.data()),
+            std::string("read attribute ") + name);
+  return values;
 }
 
 /// Accepts fixed-length strings too, as written by other tools that edit a checkpoint.
@@ -349,6 +372,7 @@ void broadcast_meta(const Comm& comm, CheckpointMeta& meta) {
   comm.broadcast(reals);
   comm.broadcast(deck);
   comm.broadcast(version);
+  comm.broadcast(meta.servo_state);
   meta.step = ints[0];
   meta.next_gid = ints[1];
   meta.removed = ints[2];
@@ -381,6 +405,7 @@ void write_meta(const H5File& f, const CheckpointMeta& meta, int pair_stride, in
     for (std::size_t k = 0; k < meta.region_bonds_initial.size(); ++k)
       write_attribute(f, ("bonds_initial_region_" + std::to_string(k)).c_str(), meta.region_bonds_initial[k]);
   }
+  if (!meta.servo_state.empty()) write_attribute(f, "servo_state", meta.servo_state);
 }
 
 CheckpointMeta read_meta(const H5File& f) {
@@ -412,6 +437,8 @@ CheckpointMeta read_meta(const H5File& f) {
       meta.region_bonds_initial.push_back(read_attribute<std::int64_t>(f, name.c_str()));
     }
   }
+  if (H5Aexists(f.file.get(), "servo_state") > 0)
+    meta.servo_state = read_double_array_attribute(f, "servo_state");
   return meta;
 }
 

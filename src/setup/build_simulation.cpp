@@ -13,6 +13,7 @@
 #include "kerf/setup/bond_setup.hpp"
 #include "kerf/setup/particle_input.hpp"
 #include "number_text.hpp"
+#include "servo_setup.hpp"
 
 namespace kerf {
 
@@ -89,7 +90,8 @@ void add_plane(Simulation& sim, std::string name, std::string path, int material
   sim.surfaces.push_back(std::move(wall));
 }
 
-void configure_walls(const DeckView& root, Simulation& sim) {
+std::vector<PlaneWallItem> configure_walls(const DeckView& root, Simulation& sim) {
+  std::vector<PlaneWallItem> planes;
   int index = 0;
   for (const DeckView& w : root.items("walls")) {
     const std::string type = w.str("type");
@@ -99,6 +101,7 @@ void configure_walls(const DeckView& root, Simulation& sim) {
       if (!(n.norm() > 0.0)) throw InputError(w.key_path("normal"), "the normal must not be zero");
       std::string name = w.str_or("name", "");
       if (name.empty()) name = "wall" + std::to_string(index);
+      planes.push_back({w, sim.surfaces.size()});
       add_plane(sim, name, w.key_path(), mat, w.vec3("point"), n, w.vec3("velocity"));
     } else if (type == "box") {
       const Vec3 lo = w.vec3("lo"), hi = w.vec3("hi");
@@ -124,6 +127,7 @@ void configure_walls(const DeckView& root, Simulation& sim) {
     }
     ++index;
   }
+  return planes;
 }
 
 void configure_tools(const DeckView& root, Simulation& sim) {
@@ -178,8 +182,9 @@ void configure_simulation(const Deck& deck, const Comm& comm, Simulation& sim) {
       dispatch_contact_model(sim.model, [](auto law) { return decltype(law)::kHistorySize; }) +
       (sim.pairs.rolling() ? kRollingHistory : 0);
   sim.pair_history_stride = sim.contact_history;
-  configure_walls(root, sim);
+  const std::vector<PlaneWallItem> planes = configure_walls(root, sim);
   configure_tools(root, sim);
+  configure_servo_walls(planes, sim);
   (void)material_id(sim, root.sub("particles"), "material");
 
   const DeckView out = root.sub("output");
@@ -357,6 +362,7 @@ void finalize_particle_dependent(const Deck& deck, Simulation& sim) {
   if (!(sim.guards.max_speed > 0.0)) {
     double v = 1.0;
     for (const auto& s : sim.surfaces) v = std::max(v, s->kinematics().velocity.norm());
+    for (const ServoWall& w : sim.servos) v = std::max({v, w.spec.max_speed, w.spec.velocity.norm()});
     v = std::max(v, std::sqrt(2.0 * sim.gravity.norm() * sim.box.length().maxCoeff()));
     sim.guards.max_speed = 20.0 * v;
   }

@@ -213,7 +213,47 @@ void declare_walls(Section& root) {
   plane.param("point", Type::Vec3).unit_("m").required_().doc_("a point on the plane");
   plane.param("normal", Type::Vec3).unit_("-").required_().doc_("normal towards the particles");
   plane.param("material", Type::String).required_().doc_("material name");
-  plane.param("velocity", Type::Vec3).unit_("m/s").default_("[0, 0, 0]").doc_("prescribed velocity");
+  plane.param("velocity", Type::Vec3)
+      .unit_("m/s")
+      .default_("[0, 0, 0]")
+      .doc_("prescribed velocity (a servo wall: its velocity after servo.until)");
+  Section& servo =
+      plane.record("servo",
+                   "Stress control (PFC-style servo): each step the wall moves along its normal at "
+                   "v = G (stress * area - F), F the normal force of the particles on it, G = "
+                   "relaxation / (K dt + C) with K and C the summed normal stiffness and damping "
+                   "coefficient of its contacts, |v| <= max_speed (doc/physics.md \"Servo walls\"). "
+                   "Off unless servo.stress is given.");
+  servo.param("stress", Type::Real)
+      .unit_("Pa")
+      .positive()
+      .doc_("compressive normal stress the wall holds; absent: no servo (the wall moves at velocity)");
+  servo.param("area", Type::Real).unit_("m^2").positive().doc_("loaded area (give area or area_from)");
+  servo.param("area_from", Type::StringList)
+      .length_(4)
+      .doc_(
+          "four plane walls [a0, a1, b0, b1], two facing pairs perpendicular to this wall: area = gap(a0, "
+          "a1) * "
+          "gap(b0, b1) at their current poses (a prism between lateral walls: the area follows their "
+          "motion)");
+  servo.param("relaxation", Type::Real)
+      .unit_("-")
+      .default_("0.5")
+      .positive()
+      .max_(1.0)
+      .doc_(
+          "alpha of the gain: the fraction of the force error one step would close against still particles");
+  servo.param("max_speed", Type::Real)
+      .unit_("m/s")
+      .default_("0.1")
+      .positive()
+      .doc_("largest wall speed (also the speed at which a wall that touches nothing approaches)");
+  servo.param("until", Type::Real)
+      .unit_("s")
+      .positive()
+      .doc_(
+          "the servo holds until this time, then the wall moves at velocity from where it is; absent: "
+          "always");
   Section& box = w.variant("box", "the inner faces of a box: one plane wall per face");
   box.param("name", Type::String).default_("box").doc_("prefix of the face names (<name>_x0 ...)");
   box.param("lo", Type::Vec3).unit_("m").required_().doc_("lower corner");

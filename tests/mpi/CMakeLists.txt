@@ -107,3 +107,34 @@ add_test(NAME bonded_restart_from_np2_on_np3
           $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/bonded_cut.yaml)
 set_tests_properties(bonded_restart_from_np2_on_np3 PROPERTIES LABELS mpi FIXTURES_REQUIRED bonded_ranks
   PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+
+# Servo walls: a stack pressed by a servo lid and side wall (area_from) gives the same
+# bits on 1, 2 and 3 ranks (their forces are summed in gid order). Restarts from step 300
+# (mid-transient, walls still moving) continue bit-identically: on the same rank count
+# with series.csv identical too, and from 1 rank on 2 in the state (series.csv columns
+# that are round-off noise, e.g. 1e-35 N tangential sums of the symmetric stack, are
+# summed over ranks in MPI order and may differ in their last digits there).
+add_test(NAME servo_stack_np1
+  COMMAND ${SUPPORT}/run_compare.sh 1 ${WORK}/servo_np1 - $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/servo_stack.yaml)
+set_tests_properties(servo_stack_np1 PROPERTIES LABELS mpi FIXTURES_SETUP servo ENVIRONMENT "${KERF_TEST_ENV}"
+  TIMEOUT 300)
+foreach(np 2 3)
+  add_test(NAME servo_stack_np${np}
+    COMMAND ${SUPPORT}/run_compare.sh ${np} ${WORK}/servo_np${np} ${WORK}/servo_np1/checkpoint/ckpt_000000001200.h5
+            $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/servo_stack.yaml)
+endforeach()
+set_tests_properties(servo_stack_np2 PROPERTIES FIXTURES_SETUP servo_np2)
+foreach(np 1 2)
+  add_test(NAME servo_restart_np${np}_on_np${np}
+    COMMAND ${SUPPORT}/restart_check.sh ${np} ${WORK}/servo_np${np} ${WORK}/servo_restart_np${np} 300
+            $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/servo_stack.yaml)
+endforeach()
+set_tests_properties(servo_restart_np2_on_np2 PROPERTIES FIXTURES_REQUIRED servo_np2)
+add_test(NAME servo_restart_np1_on_np2_state
+  COMMAND bash -c "rm -rf '${WORK}/servo_restart_1to2' && cp -r '${WORK}/servo_np1' '${WORK}/servo_restart_1to2' \
+&& ${MPIEXEC_EXECUTABLE} --oversubscribe -np 2 $<TARGET_FILE:kerf> run '${DECKS}/servo_stack.yaml' \
+   --out '${WORK}/servo_restart_1to2' -q --restart '${WORK}/servo_restart_1to2/checkpoint/ckpt_000000000300.h5' \
+&& ${COMPARE} '${WORK}/servo_np1/checkpoint/ckpt_000000001200.h5' '${WORK}/servo_restart_1to2/checkpoint/ckpt_000000001200.h5'")
+set_tests_properties(servo_stack_np2 servo_stack_np3 servo_restart_np1_on_np1 servo_restart_np2_on_np2
+  servo_restart_np1_on_np2_state PROPERTIES LABELS mpi FIXTURES_REQUIRED servo PROCESSORS 2
+  ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)

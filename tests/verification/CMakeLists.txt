@@ -93,3 +93,7 @@ set_tests_properties(coupled_restart_np2_on_np3 PROPERTIES LABELS "verification;
 # Bonds through the step loop: single-bond loads and breaks, contact bonds, gap tolerance,
 # joints, strength scatter.
 kerf_gtest(test_bonds SOURCES test_bonds.cpp DEPENDS kerf_engine LABEL verification MPI_MAIN TIMEOUT 300)
+
+# Servo walls: a column and a lattice held at a stress (force within 1%, position from the
+# contact law, stable, area_from, until).
+kerf_gtest(test_servo SOURCES test_servo.cpp DEPENDS kerf_engine LABEL verification MPI_MAIN TIMEOUT 300)

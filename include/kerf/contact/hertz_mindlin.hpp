@@ -55,6 +55,16 @@ struct HertzMindlin {
            (0.1631 * m.poisson_ratio + 0.8766);
   }
 
+  /// Tangent normal stiffness dF_n/d(overlap) = 2 E* sqrt(R* overlap) (servo wall gains).
+  static double normal_stiffness(const PairCoeffs& c, double r_eff, double overlap) {
+    return 2.0 * c.e_star * std::sqrt(r_eff * overlap);
+  }
+
+  /// Normal damping coefficient dF_n/dv_n at this overlap (as in compute_batch).
+  static double normal_damping(const PairCoeffs& c, double r_eff, double m_eff, double overlap) {
+    return c.damp_hertz * std::sqrt(normal_stiffness(c, r_eff, overlap) * m_eff);
+  }
+
   /// Elastic energy stored in a contact: (8/15) E* sqrt(R*) overlap^(5/2).
   static double normal_energy(const PairCoeffs& c, double r_eff, double overlap) {
     return (8.0 / 15.0) * c.e_star * std::sqrt(r_eff) * std::pow(overlap, 2.5);

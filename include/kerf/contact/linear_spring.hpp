@@ -47,6 +47,14 @@ struct LinearSpring {
     return std::sqrt(mass / max_kn);
   }
 
+  /// Normal stiffness k_n (servo wall gains).
+  static double normal_stiffness(const PairCoeffs& c, double /*r_eff*/, double /*overlap*/) { return c.kn; }
+
+  /// Normal damping coefficient 2 zeta sqrt(m* k_n) (as in compute_batch).
+  static double normal_damping(const PairCoeffs& c, double /*r_eff*/, double m_eff, double /*overlap*/) {
+    return 2.0 * c.zeta * std::sqrt(m_eff) * std::sqrt(c.kn);
+  }
+
   static double normal_energy(const PairCoeffs& c, double /*r_eff*/, double overlap) {
     return 0.5 * c.kn * overlap * overlap;
   }

@@ -33,9 +33,20 @@ class Surface {
   const Kinematics& kinematics() const { return kin_; }
   void set_kinematics(const Kinematics& k) { kin_ = k; }
 
-  /// Moves the surface to its pose at time t.
-  void set_time(double t) { offset_ = kin_.offset(t); }
+  /// Moves the surface to its pose at time t. A servo-held wall (servo_wall.hpp) keeps
+  /// the pose the engine integrated for it.
+  void set_time(double t) {
+    if (!servo_held_) offset_ = kin_.offset(t);
+  }
   const Vec3& offset() const { return offset_; }
+  /// Hands the pose to a servo: from now on only set_pose moves the surface.
+  void hold_by_servo() { servo_held_ = true; }
+  bool servo_held() const { return servo_held_; }
+  /// A servo-held surface's pose and the velocity of its material (contact damping).
+  void set_pose(const Vec3& offset, const Vec3& velocity) {
+    offset_ = offset;
+    kin_.velocity = velocity;
+  }
 
   /// Signed distance from point c to the surface displaced by `offset` (negative inside a
   /// solid tool or behind a wall), with the unit normal pointing from the surface
@@ -64,6 +75,7 @@ class Surface {
   bool is_tool_;
   Kinematics kin_;
   Vec3 offset_ = Vec3::Zero();
+  bool servo_held_ = false;
 };
 
 /// Infinite plane through `point` with unit `normal` pointing into the particle side.
@@ -74,6 +86,8 @@ class PlaneWall final : public Surface {
   Vec3 reference_point() const override { return point_ + offset(); }
   void triangulate(std::vector<Vec3>& points, std::vector<std::array<int, 3>>& tris) const override;
   std::string describe() const override;
+  const Vec3& point() const { return point_; }    ///< at the deck pose (offset 0)
+  const Vec3& normal() const { return normal_; }  ///< unit, towards the particles
   /// Extent used only for drawing the (infinite) plane.
   void set_draw_extent(const Vec3& lo, const Vec3& hi) {
     draw_lo_ = lo;

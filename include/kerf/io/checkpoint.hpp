@@ -34,6 +34,9 @@ struct CheckpointMeta {
   /// Bonds made at installation, in all and per damage region (absent: -1 and empty).
   std::int64_t bonds_initial = -1;
   std::vector<std::int64_t> region_bonds_initial;
+  /// Servo walls' state (pose, velocity, pose at the last list build; 9 doubles each;
+  /// attribute servo_state, absent without servo walls).
+  std::vector<double> servo_state;
 };
 
 /// This rank's block of a field on a structured grid of dims cells: cells lo .. lo + n - 1

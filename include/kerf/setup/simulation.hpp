@@ -12,6 +12,7 @@
 #include "kerf/contact/pair_coeffs.hpp"
 #include "kerf/core/box.hpp"
 #include "kerf/coupling/pore_coupling.hpp"
+#include "kerf/geometry/servo_wall.hpp"
 #include "kerf/geometry/surface_contacts.hpp"
 #include "kerf/parallel/comm.hpp"
 #include "kerf/parallel/decomposition.hpp"
@@ -119,6 +120,8 @@ struct Simulation {
   Decomposition decomp;
   PairList pair_list;
   SurfaceSet surfaces;
+  /// Plane walls held at a stress (walls[i].servo); their surfaces are servo-held.
+  std::vector<ServoWall> servos;
   std::vector<SurfaceList> surface_lists;
   /// Contact history between list teardown and rebuild (and in checkpoints).
   HistoryRecords pair_records, surface_records;
