@@ -52,10 +52,15 @@ void update_servo_velocity(ServoWall& w, const SurfaceSet& surfaces, double dt, 
   const double vmax = w.spec.max_speed;
   const double response = w.stiffness * dt + w.damping;  // dF per unit wall speed within a step
   double v = 0.0;
-  if (response > 0.0)
-    v = std::clamp(w.spec.relaxation * error / response, -vmax, vmax);
-  else
+  if (response > 0.0) {
+    const double proportional = w.spec.relaxation * error / response;
+    // The bias only builds while the wall touches, and no faster than it may move.
+    w.speed_bias = std::clamp(w.speed_bias + proportional / kServoIntegralSteps, -vmax, vmax);
+    v = std::clamp(proportional + w.speed_bias, -vmax, vmax);
+  } else {
+    w.speed_bias = 0.0;
     v = error > 0.0 ? vmax : (error < 0.0 ? -vmax : 0.0);  // not touching: approach at full speed
+  }
   w.velocity = v * w.normal;
 }
 
@@ -67,9 +72,11 @@ void advance_servo_wall(ServoWall& w, Surface& surface, double dt) {
 std::vector<double> servo_state(const std::vector<ServoWall>& servos) {
   std::vector<double> out;
   out.reserve(servos.size() * ServoWall::kStateSize);
-  for (const ServoWall& w : servos)
+  for (const ServoWall& w : servos) {
     for (const Vec3* v : {&w.offset, &w.velocity, &w.list_offset})
       for (int d = 0; d < 3; ++d) out.push_back((*v)[d]);
+    out.push_back(w.speed_bias);
+  }
   return out;
 }
 
@@ -79,6 +86,7 @@ void restore_servo_state(const std::vector<double>& state, std::vector<ServoWall
   for (ServoWall& w : servos) {
     for (Vec3* v : {&w.offset, &w.velocity, &w.list_offset})
       for (int d = 0; d < 3; ++d) (*v)[d] = state[k++];
+    w.speed_bias = state[k++];
     surfaces[w.surface]->set_pose(w.offset, w.velocity);
   }
 }

@@ -1,8 +1,8 @@
 // Servo walls through the full step loop (doc/physics.md "Servo walls"): a wall held at a
 // stress on a column of spheres reaches its force within 1% and the position where the
-// contact law puts it (Hertz and linear), stays there, and switches to its velocity at
-// servo.until; six servo walls round a lattice hold an isotropic stress on areas that
-// follow the walls (area_from); the reading is the force the contact loop applies.
+// contact law puts it (Hertz and linear), stays there, follows a moving column without
+// lag, and switches to its velocity at servo.until; six servo walls round a lattice hold an isotropic stress
+// on areas that follow the walls (area_from); the reading is the force the contact loop applies.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -81,6 +81,32 @@ void column(const std::string& model, double relaxation) {
 TEST(ServoWall, ColumnHertzReachesStressAndPosition) { column("hertz_mindlin", 0.5); }
 TEST(ServoWall, ColumnLinearReachesStressAndPosition) { column("linear", 0.5); }
 TEST(ServoWall, ColumnStableAtFullRelaxation) { column("hertz_mindlin", 1.0); }
+
+// A lid that must keep moving: the floor sinks at 0.02 m/s, so the lid follows at that
+// speed. A proportional servo would lag by the force that drives the speed; the
+// integral term (speed bias) takes it over, and the force stays within 1%.
+TEST(ServoWall, FollowsAMovingColumnWithoutLag) {
+  const double target = 1.0;
+  std::ostringstream d;
+  d.precision(17);
+  d << "domain: {lo: [-0.005, -0.005, -0.02], hi: [0.005, 0.005, 0.012]}\n"
+    << "gravity: [0, 0, 0]\n"
+    << "time: {steps: 1, local_damping: 0.7}\n"
+    << materials("hertz_mindlin") << "walls:\n"
+    << "  - {type: plane, name: floor, point: [0, 0, 0], normal: [0, 0, 1], material: grain,\n"
+    << "     velocity: [0, 0, -0.02]}\n"
+    << "  - {type: plane, name: lid, point: [0, 0, " << 6 * kR << "], normal: [0, 0, -1], material: grain,\n"
+    << "     servo: {stress: 1.0e5, area: 1.0e-5, max_speed: 0.1}}\n";
+  Scene scene(d.str(), {{Vec3(0, 0, kR), kR}, {Vec3(0, 0, 3 * kR), kR}, {Vec3(0, 0, 5 * kR), kR}});
+  scene.run(4000);
+  double worst = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    scene.run(1);
+    worst = std::max(worst, std::abs(wall_force(scene, 1) / target - 1.0));
+  }
+  EXPECT_LT(worst, 0.01) << "the lid holds its force while it moves";
+  EXPECT_NEAR(scene.sim().servos[0].velocity.z(), -0.02, 2e-4) << "at the floor's speed";
+}
 
 // servo.until: the lid holds 1 N, then rises at 0.01 m/s from where it stood.
 TEST(ServoWall, UntilHandsOverToVelocity) {

@@ -6,7 +6,10 @@
 // contacts: a wall speed v changes F by (K dt + C) v within a step, so a step closes
 // `relaxation` of the force error if the particles held still. (PFC's gain has K dt
 // only; the damping term keeps the loop stable where the contact dashpots are stiff
-// against K dt, as on a few light grains; doc/physics.md "Servo walls".)
+// against K dt, as on a few light grains.) A wall that must keep moving (a specimen
+// that bulges) would lag by the error that drives that speed; an integral term, the
+// wall's speed bias, takes it over in about kServoIntegralSteps steps, so the stress is
+// held without offset (doc/physics.md "Servo walls").
 //
 // The wall's pose is state, integrated explicitly (offset += velocity dt), so it is
 // checkpointed. Its force is measured contact by contact and summed in (wall, gid) order
@@ -40,15 +43,21 @@ struct ServoSpec {
   Vec3 velocity = Vec3::Zero();  ///< wall velocity after `until` [m/s]
 };
 
+/// Integral time of the servo, in steps: the speed bias gains G e / kServoIntegralSteps
+/// per step.
+constexpr double kServoIntegralSteps = 200.0;
+
 struct ServoWall {
   std::size_t surface = 0;      ///< index in Simulation::surfaces
   Vec3 normal = Vec3::UnitZ();  ///< the plane's unit normal (towards the particles)
   ServoSpec spec;
-  // State, checkpointed (kStateSize doubles): pose, velocity, pose at the last list build.
+  // State, checkpointed (kStateSize doubles): pose, velocity, pose at the last list build,
+  // the integral speed bias along the normal.
   Vec3 offset = Vec3::Zero();
   Vec3 velocity = Vec3::Zero();
   Vec3 list_offset = Vec3::Zero();
-  static constexpr std::size_t kStateSize = 9;
+  double speed_bias = 0.0;
+  static constexpr std::size_t kStateSize = 10;
   // The last reading (a function of the state and the particles, not state itself).
   double force = 0.0;      ///< normal force of the particles on the wall [N] (compressive > 0)
   double stiffness = 0.0;  ///< summed normal tangent stiffness of its contacts [N/m]

@@ -34,7 +34,7 @@ struct CheckpointMeta {
   /// Bonds made at installation, in all and per damage region (absent: -1 and empty).
   std::int64_t bonds_initial = -1;
   std::vector<std::int64_t> region_bonds_initial;
-  /// Servo walls' state (pose, velocity, pose at the last list build; 9 doubles each;
+  /// Servo walls' state (pose, velocity, pose at the last list build, speed bias: 10 doubles each;
   /// attribute servo_state, absent without servo walls).
   std::vector<double> servo_state;
 };
