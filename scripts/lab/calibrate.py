@@ -1,17 +1,25 @@
 #!/usr/bin/env python3
-"""Calibrate bond micro-parameters to rock macro properties with the virtual lab.
+"""Calibrate micro-parameters to macro properties with the virtual lab.
 
     calibrate.py targets.yaml --out DIR [--max-iter N] [--tol 0.05]
 
-targets.yaml: {name, E, nu, UCS, BTS, density, [initial: {modulus, stiffness_ratio,
+Rock: targets.yaml {name, E, nu, UCS, BTS, density, [initial: {modulus, stiffness_ratio,
 tensile_strength, shear_strength}], [material_out: path]}. Each iteration runs lab.py's UCS
 and Brazilian tests and rescales each micro-parameter by its monotone relation (damped):
 bond modulus ~ E, kn/ks raises nu, tensile strength ~ BTS, shear strength raises UCS.
 Writes DIR/iterations.csv and the material file (materials: + bonds:) of the best
 iteration. A target ratio UCS/BTS outside what sphere BPMs reach is reported, not hidden.
+
+Sand: targets.yaml {name, friction_angle [deg], material: base material file (no bonds),
+[confinement: [sigma3, ...] Pa], [material_out]}. Each iteration runs lab.py's triaxial at
+the confinements and moves the grains' friction coefficient (friction angle rises
+monotonically with it): scaled by (tan phi_t / tan phi)^3 until the target is bracketed,
+then by interpolation inside the bracket.
 """
 import argparse
 import csv
+import json
+import math
 import os
 import sys
 
@@ -58,10 +66,50 @@ class TargetError(Exception):
     """A target that no material can have: named with its value and what is allowed."""
 
 
+ROCK_KEYS = set(KEYS) | {"density", "initial"}
+SAND_KEYS = {"friction_angle", "material", "confinement"}
+COMMON_KEYS = {"name", "material_out"}
+SAND_CONFINEMENT = [1.0e4, 2.0e4]   # default sigma3 of the sand triaxial [Pa]
+
+
+def check_keys(t, path):
+    """Only targets the calibration knows: a rock's (E, nu, UCS, BTS) or a sand's
+    (friction_angle), not both."""
+    for k in t:
+        if k not in ROCK_KEYS | SAND_KEYS | COMMON_KEYS:
+            raise TargetError(f"{path}: {k}: unsupported target; supported: rock E, nu, UCS, BTS "
+                              "(with density, initial), sand friction_angle (with material, confinement), "
+                              "name, material_out")
+    if "friction_angle" in t and any(k in t for k in KEYS):
+        raise TargetError(f"{path}: friction_angle: a sand target; give it alone, not with the rock targets "
+                          "E, nu, UCS, BTS (a rock's friction angle is not calibrated yet)")
+
+
+def sand_mode(t):
+    return "friction_angle" in t
+
+
+def check_sand_targets(t, path):
+    phi = t["friction_angle"]
+    if not 0.0 < phi < 90.0:
+        raise TargetError(f"{path}: friction_angle: {phi:g} deg is out of range: must be > 0 and < 90")
+    if "material" not in t:
+        raise TargetError(f"{path}: material: missing (the base material file whose friction is calibrated)")
+    if not os.path.exists(t["material"]):
+        raise TargetError(f"{path}: material: file not found: {t['material']}")
+    for v in t.get("confinement", SAND_CONFINEMENT):
+        if not v > 0:
+            raise TargetError(f"{path}: confinement: {v:g} Pa is out of range: must be > 0")
+
+
 def check_targets(t, path):
     """Refuse physically inconsistent targets before any run (an isotropic elastic solid
     has -1 < nu < 0.5; strengths and moduli are positive; a rock is stronger in
     compression than in tension)."""
+    check_keys(t, path)
+    if sand_mode(t):
+        check_sand_targets(t, path)
+        return
     for k in KEYS:
         if k not in t:
             raise TargetError(f"{path}: {k}: missing (required: E, nu, UCS, BTS)")
@@ -80,9 +128,15 @@ def load_targets(path):
     """targets.yaml with its numbers as floats (YAML 1.1 reads 8.0e9 as a string)."""
     with open(path) as f:
         t = yaml.safe_load(f)
-    for k in KEYS + ["density"]:
+    for k in KEYS + ["density", "friction_angle"]:
         if k in t:
             t[k] = float(t[k])
+    if "confinement" in t:
+        t["confinement"] = [float(v) for v in t["confinement"]]
+    if "material" in t and not os.path.isabs(t["material"]):
+        # Relative to the targets file's folder, or else to the working directory.
+        beside = os.path.join(os.path.dirname(os.path.abspath(path)), t["material"])
+        t["material"] = beside if os.path.exists(beside) else os.path.abspath(t["material"])
     for k, v in t.get("initial", {}).items():
         t["initial"][k] = float(v)
     check_targets(t, path)
@@ -165,6 +219,78 @@ def print_row(r):
           f" | max err {r['max_error']*100:5.1f}% ({r['seconds']:.0f} s)", flush=True)
 
 
+def sand_material(base_doc, friction):
+    doc = json.loads(json.dumps(base_doc))
+    first = next(iter(doc["materials"]))
+    doc["materials"][first]["friction"] = float(friction)
+    return doc
+
+
+def measure_sand(t, base_doc, friction, work, speed):
+    """Triaxial friction angle of the base material with this grain friction."""
+    os.makedirs(work, exist_ok=True)
+    mat = os.path.join(work, "material.yaml")
+    lab.write_yaml(sand_material(base_doc, friction), mat)
+    conf = ",".join(f"{v:g}" for v in t.get("confinement", SAND_CONFINEMENT))
+    res = lab.main(["triaxial", mat, "--out", os.path.join(work, "triaxial"), "--confinement", conf,
+                    "--speed", str(speed)])
+    return res["fit"]["friction_angle"], res["fit"]["cohesion"], res["wall_seconds"]
+
+
+def next_friction(rows, target):
+    """Monotone search: scale by (tan phi_t / tan phi)^3 until bracketed, then interpolate."""
+    below = [r for r in rows if r["friction_angle"] < target]
+    above = [r for r in rows if r["friction_angle"] >= target]
+    last = rows[-1]
+    if below and above:
+        lo = max(below, key=lambda r: r["friction"])
+        hi = min(above, key=lambda r: r["friction"])
+        w = (target - lo["friction_angle"]) / (hi["friction_angle"] - lo["friction_angle"])
+        return lo["friction"] + w * (hi["friction"] - lo["friction"])
+    phi = last["friction_angle"] if last["friction_angle"] == last["friction_angle"] else target
+    ratio = math.tan(math.radians(target)) / math.tan(math.radians(max(phi, 1.0)))
+    return min(MAX_FRICTION, max(MIN_FRICTION, last["friction"] * ratio ** 3))
+
+
+MIN_FRICTION, MAX_FRICTION = 0.01, 5.0
+
+
+def calibrate_sand(t, a):
+    with open(t["material"]) as f:
+        base = yaml.safe_load(f)
+    friction = float(next(iter(base["materials"].values())).get("friction", 0.5))
+    target, rows = t["friction_angle"], []
+    for it in range(a.max_iter):
+        phi, c, secs = measure_sand(t, base, friction, os.path.join(a.out, f"it{it:02d}"), a.speed)
+        row = {"iteration": it, "friction": friction, "friction_angle": phi, "cohesion": c,
+               "error": abs(phi / target - 1.0) if phi == phi else float("inf"), "seconds": secs}
+        rows.append(row)
+        print(f"it {it:2d}: friction {friction:.4g} | friction angle {phi:.3g} deg (target {target:g}), "
+              f"cohesion {c:.3g} Pa ({secs:.0f} s)", flush=True)
+        write_table(os.path.join(a.out, "iterations.csv"), rows)
+        if row["error"] <= a.tol:
+            break
+        nxt = next_friction(rows, target)
+        if nxt == friction:
+            print(f"friction at its limit {friction:g}: the target is out of reach of sliding friction alone "
+                  "(spheres roll: add rolling_friction to the material)")
+            break
+        friction = nxt
+    best = min(rows, key=lambda r: r["error"])
+    out = a.material_out or t.get("material_out") or os.path.join(a.out, "material.yaml")
+    with open(out, "w") as f:
+        f.write(f"# {t.get('name', 'sand')}: calibrated by scripts/lab/calibrate.py (iteration "
+                f"{best['iteration']}): friction angle {best['friction_angle']:.3g} deg, cohesion "
+                f"{best['cohesion']:.3g} Pa\n")
+        yaml.safe_dump(sand_material(base, best["friction"]), f, sort_keys=False)
+    print(f"material written to {out} (iteration {best['iteration']}, error {best['error'] * 100:.1f}%)")
+    if best["error"] > a.tol:
+        print(f"NOT CONVERGED within {a.tol * 100:.0f}%: friction_angle off; closest is iteration "
+              f"{best['iteration']} (see iterations.csv)")
+        return 1
+    return 0
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("targets")
@@ -183,6 +309,8 @@ def main(argv=None):
         print(f"calibrate: input error:\n{e}", file=sys.stderr)
         return 2
     os.makedirs(a.out, exist_ok=True)
+    if sand_mode(t):
+        return calibrate_sand(t, a)
     p = initial_guess(t)
     rows, best = [], None
     for it in range(a.max_iter):

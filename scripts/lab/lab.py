@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
-"""Virtual rock lab: UCS and Brazilian tests with kerf.
+"""Virtual lab: UCS, Brazilian, triaxial and angle-of-repose tests with kerf.
 
     lab.py ucs|brazilian MATERIAL.yaml --out DIR [--speed V] [--strain EPS] [--shift DX,DY]
+    lab.py triaxial MATERIAL.yaml --confinement S3[,S3,...] --out DIR [--speed V] [--strain EPS]
+    lab.py repose MATERIAL.yaml --out DIR
 
-MATERIAL.yaml holds a `materials:` entry (the rock, first key) and a `bonds:` block; both
-are copied verbatim into the generated deck. The specimen is cut from a settled dense bed
+MATERIAL.yaml holds a `materials:` entry (the rock or sand, first key) and, for a rock, a
+`bonds:` block; both are copied verbatim into the generated deck. The specimen is cut from a settled dense bed
 (../shared/bench/bed_50k.csv beside the repository, or $KERF_SHARED/bench/, by default;
 --shift moves the specimen in the bed, for the scatter over packings), loaded between two steel platens (plane
 walls) under Cundall local damping, and the macro properties are computed from
@@ -57,14 +59,21 @@ def specimen_centre(bed, shift):
     return bed_centre(bed) + np.array([shift[0], shift[1], 0.0])
 
 
-def cut_prism(bed, width, height, shift=(0.0, 0.0)):
-    """Spheres lying wholly inside a square prism (axis z) at the specimen centre."""
+def cut_prism(bed, width, height, shift=(0.0, 0.0), flat_sides=False):
+    """Spheres lying wholly inside a square prism (axis z) at the specimen centre, ends
+    flattened. flat_sides (triaxial: walls bear on the sides too): the sides are cut and
+    flattened like the ends instead."""
     c = specimen_centre(bed, shift)
     r = bed[:, 3]
-    keep = ((np.abs(bed[:, 0] - c[0]) <= 0.5 * width - r)
-            & (np.abs(bed[:, 1] - c[1]) <= 0.5 * width - r)
+    side = 0.5 * width - (0.0 if flat_sides else r)
+    keep = ((np.abs(bed[:, 0] - c[0]) <= side)
+            & (np.abs(bed[:, 1] - c[1]) <= side)
             & (np.abs(bed[:, 2] - c[2]) <= 0.5 * height))
-    return flatten_ends(bed[keep], c[2] - 0.5 * height, c[2] + 0.5 * height)
+    spec = flatten_ends(bed[keep], c[2] - 0.5 * height, c[2] + 0.5 * height)
+    if flat_sides:
+        for axis in (0, 1):
+            spec = flatten_ends(spec, c[axis] - 0.5 * width, c[axis] + 0.5 * width, axis=axis)
+    return spec
 
 
 def cut_disc(bed, diameter, thickness, shift=(0.0, 0.0)):
@@ -77,24 +86,25 @@ def cut_disc(bed, diameter, thickness, shift=(0.0, 0.0)):
     return flatten_ends(bed[keep], c[2] - flat, c[2] + flat)
 
 
-def flatten_ends(spec, zlo, zhi, max_cut=0.6):
+def flatten_ends(spec, zlo, zhi, max_cut=0.6, axis=2):
     """Make the loaded faces z = zlo and z = zhi flat so the platens bear on a whole layer
     of grains, not on the one that sticks out most (a rough cut end loads a few grains
     and the test measures their contact, not the rock). A grain crossing a face by p
     shrinks by p/2 and moves p/2 inwards: it touches the face and keeps its far side (and
-    so its bonds). Grains that would lose more than max_cut of their radius go."""
+    so its bonds). Grains that would lose more than max_cut of their radius go. `axis`:
+    the faces' normal (z: the ends)."""
     s = spec.copy()
-    p_top = s[:, 2] + s[:, 3] - zhi
-    p_bot = zlo - (s[:, 2] - s[:, 3])
+    p_top = s[:, axis] + s[:, 3] - zhi
+    p_bot = zlo - (s[:, axis] - s[:, 3])
     keep = (p_top <= max_cut * s[:, 3]) & (p_bot <= max_cut * s[:, 3])
     s = s[keep]
     p_top, p_bot = p_top[keep], p_bot[keep]
     top = p_top > 0
     s[top, 3] -= 0.5 * p_top[top]
-    s[top, 2] -= 0.5 * p_top[top]
+    s[top, axis] -= 0.5 * p_top[top]
     bot = p_bot > 0
     s[bot, 3] -= 0.5 * p_bot[bot]
-    s[bot, 2] += 0.5 * p_bot[bot]
+    s[bot, axis] += 0.5 * p_bot[bot]
     return s
 
 
@@ -110,12 +120,17 @@ def z_extent(spec):
 
 # --------------------------------------------------------------------------- deck / run
 def load_material(path):
-    """(rock name, materials dict, bonds dict) of a material file."""
+    """(rock name, materials dict, bonds dict) of a material file; a granular material
+    (sand) has no bonds: block and gets {"model": "none"}."""
     with open(path) as f:
         doc = yaml.safe_load(f)
     mats = doc["materials"]
     rock = next(iter(mats))
-    return rock, mats, doc["bonds"]
+    return rock, mats, doc.get("bonds", {"model": "none"})
+
+
+def bonded(bonds):
+    return bonds.get("model", "none") != "none"
 
 
 def make_deck(rock, mats, bonds, spec_file, spec, speed, steps, series_interval,
@@ -157,14 +172,18 @@ def write_yaml(doc, path):
 KERF_GUARD_STOP = 3  # kerf's exit code when a guard stopped the run (doc/running.md)
 
 
-def run_kerf(kerf, deck_path, out):
-    """Run kerf quietly into a fresh folder (old checkpoints would mix into the analysis).
+def run_kerf(kerf, deck_path, out, restart=False):
+    """Run kerf quietly into a fresh folder (old checkpoints would mix into the analysis),
+    or with restart=True continue the run in `out` from its latest checkpoint.
     A guard stop (crushed grains past the peak) keeps what was written up to it: the
     analysis then checks that the peak came before the stop. Any other failure stops
     the lab with kerf's message."""
-    shutil.rmtree(out, ignore_errors=True)
-    res = subprocess.run([kerf, "run", deck_path, "--out", out, "-q"],
-                         capture_output=True, text=True)
+    cmd = [kerf, "run", deck_path, "--out", out, "-q"]
+    if restart:
+        cmd += ["--restart", "auto"]
+    else:
+        shutil.rmtree(out, ignore_errors=True)
+    res = subprocess.run(cmd, capture_output=True, text=True)
     if res.returncode == KERF_GUARD_STOP and os.path.exists(os.path.join(out, "series.csv")):
         print("warning: kerf stopped on a guard; analysing the run up to it:\n" + res.stderr.strip().splitlines()[-1])
     elif res.returncode != 0:
@@ -425,12 +444,15 @@ def report(res):
 
 def parse_args(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("test", choices=["ucs", "brazilian"])
-    p.add_argument("material", help="YAML with materials: (rock first) and bonds:")
+    p.add_argument("test", choices=["ucs", "brazilian", "triaxial", "repose"])
+    p.add_argument("material", help="YAML with materials: (rock or sand first) and, for rock, bonds:")
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--speed", type=float, default=0.05, help="top platen speed [m/s]")
     p.add_argument("--strain", type=float, default=None,
-                   help="platen travel / specimen size (default 0.004 ucs, 0.003 brazilian)")
+                   help="platen travel / specimen size (default 0.004 ucs, 0.003 brazilian; triaxial "
+                        "0.012 rock, 0.06 sand)")
+    p.add_argument("--confinement", default=None,
+                   help="triaxial: confining stresses sigma3 [Pa], comma-separated (2+ for phi and c)")
     p.add_argument("--bed", default=DEFAULT_BED, help="settled bed CSV to cut the specimen from")
     p.add_argument("--kerf", default=os.environ.get("KERF", DEFAULT_KERF))
     p.add_argument("--shift", default="0,0",
@@ -442,7 +464,16 @@ def parse_args(argv=None):
             raise ValueError
     except ValueError:
         p.error(f"--shift: '{a.shift}' is not two numbers dx,dy [m]")
-    if a.strain is None:
+    if a.test == "triaxial":
+        try:
+            a.confinement = [float(v) for v in (a.confinement or "").split(",") if v.strip()]
+        except ValueError:
+            p.error(f"--confinement: '{a.confinement}' is not a list of stresses [Pa] (e.g. 2e6,5e6)")
+        if not a.confinement or any(not v > 0 for v in a.confinement):
+            p.error("--confinement: give one or more confining stresses > 0 [Pa] (e.g. 2e6,5e6)")
+    elif a.confinement is not None:
+        p.error(f"--confinement is for the triaxial test, not {a.test}")
+    if a.strain is None and a.test in ("ucs", "brazilian"):
         a.strain = 0.004 if a.test == "ucs" else 0.003
     return a
 
@@ -451,13 +482,28 @@ def main(argv=None):
     args = parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
     rock, mats, bonds = load_material(args.material)
+    if args.test in ("ucs", "brazilian") and not bonded(bonds):
+        sys.exit(f"{args.material}: {args.test} needs a bonded rock (a bonds: block with a model); "
+                 "for a granular material use triaxial or repose")
     bed = load_bed(args.bed)
-    test = ucs_test if args.test == "ucs" else brazilian_test
-    res = test(args, rock, mats, bonds, bed)
+    if args.test == "triaxial":
+        import triaxial
+        if args.strain is None:
+            args.strain = 0.012 if bonded(bonds) else 0.06
+        res = triaxial.triaxial_test(args, rock, mats, bonds, bed)
+        reporter = triaxial.report
+    elif args.test == "repose":
+        import repose
+        res = repose.repose_test(args, rock, mats, bonds, bed)
+        reporter = repose.report
+    else:
+        test = ucs_test if args.test == "ucs" else brazilian_test
+        res = test(args, rock, mats, bonds, bed)
+        reporter = report
     res["material"] = os.path.abspath(args.material)
     with open(os.path.join(args.out, "result.json"), "w") as f:
         json.dump(res, f, indent=2)
-    report(res)
+    reporter(res)
     return res
 
 

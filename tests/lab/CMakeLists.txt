@@ -17,3 +17,18 @@ foreach(targets ${bad_targets})
             ${targets} ${CMAKE_BINARY_DIR}/tests/lab_runs/bad_${case})
   set_tests_properties(lab_bad_target_${case} PROPERTIES LABELS regression TIMEOUT 30)
 endforeach()
+
+# Servo-confined triaxial and angle of repose (tests/lab/check_triaxial.py): the shipped
+# sand at 10 and 20 kPa (confinement held, peak rising, phi 10-45 deg, c ~ 0) and its
+# repose angle against a smooth sand's; the sandstone with a bond friction angle at 0.5
+# and 2 MPa (confinement held, peak rising faster than sigma3).
+add_test(NAME lab_sand_triaxial_repose
+  COMMAND ${KERF_PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_triaxial.py sand
+          ${PROJECT_SOURCE_DIR}/cases/materials/sand_blade.yaml ${CMAKE_BINARY_DIR}/tests/lab_runs/sand
+          $<TARGET_FILE:kerf>)
+add_test(NAME lab_sandstone_triaxial
+  COMMAND ${KERF_PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_triaxial.py rock
+          ${PROJECT_SOURCE_DIR}/cases/materials/sandstone_alvarez_grima.yaml
+          ${CMAKE_BINARY_DIR}/tests/lab_runs/sandstone_triaxial $<TARGET_FILE:kerf>)
+set_tests_properties(lab_sand_triaxial_repose lab_sandstone_triaxial PROPERTIES LABELS verification
+  ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 480)
