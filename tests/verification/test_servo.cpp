@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "kerf/core/error.hpp"
 #include "scene.hpp"
 
 namespace kerf::test {
@@ -129,6 +130,26 @@ TEST(ServoWall, UntilHandsOverToVelocity) {
   const double risen = scene.sim().servos[0].offset.z() - held;
   EXPECT_NEAR(risen, 0.01 * 2000 * dt, 0.01 * 2 * dt) << "rises at its velocity after until";
   EXPECT_LT(wall_force(scene, 1), 0.5) << "and lets go of the column";
+}
+
+// A servo wall with nothing to hold it runs at max_speed: this lid pushes its one sphere
+// out through the open bottom of the domain (the sphere is removed) and runs on; once it
+// has moved farther than the domain is long the run stops with a GuardError naming it.
+TEST(ServoWall, RunawayWallStopsTheRun) {
+  std::ostringstream d;
+  d << "domain: {lo: [-0.005, -0.005, -0.001], hi: [0.005, 0.005, 0.012]}\n"
+    << "gravity: [0, 0, 0]\n"
+    << "time: {steps: 1}\n"
+    << materials("hertz_mindlin") << "walls:\n"
+    << "  - {type: plane, name: lid, point: [0, 0, 0.01], normal: [0, 0, -1], material: grain,\n"
+    << "     servo: {stress: 1.0e5, area: 1.0e-5, max_speed: 10}}\n";
+  Scene scene(d.str(), {{Vec3(0, 0, kR), kR}});
+  try {
+    scene.run(100000);
+    FAIL() << "the runaway wall did not stop the run";
+  } catch (const GuardError& e) {
+    EXPECT_NE(std::string(e.what()).find("servo wall 'lid' (walls[0].servo)"), std::string::npos) << e.what();
+  }
 }
 
 // A 3 x 3 x 3 simple cubic lattice in six servo walls, each at 2e5 Pa on the area between
