@@ -96,3 +96,7 @@ kerf_gtest(test_bonds SOURCES test_bonds.cpp DEPENDS kerf_engine LABEL verificat
 
 # Clumps: mass properties against exact results, rigid-body motion, a clump at rest.
 kerf_gtest(test_clumps SOURCES test_clumps.cpp DEPENDS kerf_engine LABEL verification MPI_MAIN TIMEOUT 300)
+
+# Servo walls: a column and a lattice held at a stress (force within 1%, position from the
+# contact law, stable, area_from, until).
+kerf_gtest(test_servo SOURCES test_servo.cpp DEPENDS kerf_engine LABEL verification MPI_MAIN TIMEOUT 300)
