@@ -17,16 +17,17 @@ namespace kerf {
 
 namespace {
 
-std::vector<Vec3> list_offsets(const Simulation& sim) {
-  std::vector<Vec3> out;
-  for (const auto& s : sim.surfaces) out.push_back(s->kinematics().offset(sim.list_time));
+std::vector<Pose> list_poses(const Simulation& sim) {
+  std::vector<Pose> out;
+  for (const auto& s : sim.surfaces) out.push_back(s->kinematics().pose(sim.list_time));
   return out;
 }
 
+/// How far any point of any surface may have moved since the lists were built (the
+/// translation, plus for a rotating one |omega| dt times its reach from the axis).
 double max_tool_shift(const Simulation& sim) {
   double shift = 0.0;
-  for (const auto& s : sim.surfaces)
-    shift = std::max(shift, (s->offset() - s->kinematics().offset(sim.list_time)).norm());
+  for (const auto& s : sim.surfaces) shift = std::max(shift, s->max_shift_since(sim.list_time));
   return shift;
 }
 
@@ -312,7 +313,7 @@ void Engine::rebuild(bool due) {
   {
     ScopedPhase ph(timers_, Phase::Neighbor);
     build_pair_list(s.particles, s.decomp.grid(), s.skin, s.pair_records, s.pair_list);
-    build_surface_lists(s.particles, s.surfaces, list_offsets(s), s.skin, s.surface_history_stride(),
+    build_surface_lists(s.particles, s.surfaces, list_poses(s), s.skin, s.surface_history_stride(),
                         s.surface_records, s.surface_lists);
     s.pair_records.clear();
     s.surface_records.clear();

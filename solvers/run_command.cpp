@@ -305,6 +305,8 @@ int run_command(const RunOptions& opts) {
     sim.removed = meta.removed;
     sim.rebuilds = meta.rebuilds;
     sim.n_global = meta.n_particles;
+    // Checkpoints from before the work column carry none: it starts from 0 there.
+    if (meta.surface_work.size() == sim.surfaces.size()) sim.surface_work = meta.surface_work;
     if (sim.bonds.model.enabled) {
       if (meta.bonds_initial < 0 || meta.region_bonds_initial.size() != sim.bonds.regions.size())
         throw InputError("bonds", "the checkpoint " + restart.string() +

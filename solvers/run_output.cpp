@@ -46,10 +46,12 @@ std::vector<std::string> RunOutput::series_columns() const {
     const std::string& n = s->name();
     if (s->is_tool())
       for (const char* a : {"_dx", "_dy", "_dz"}) c.push_back(n + a);
+    if (s->is_tool() && s->kinematics().rotating()) c.push_back(n + "_angle");
     for (const char* a : {"_fx", "_fy", "_fz"}) c.push_back(n + a);
     if (s->is_tool()) {
       for (const char* a : {"_tx", "_ty", "_tz"}) c.push_back(n + a);
       c.push_back(n + "_power");
+      c.push_back(n + "_work");
       if (sim_.fluid.mode == FluidMode::Darcy)
         for (const char* a : {"_water_fx", "_water_fy", "_water_fz"}) c.push_back(n + a);
     }
@@ -100,6 +102,7 @@ void RunOutput::write_series_row() {
                              overlap,
                              static_cast<double>(sim_.rebuilds)};
   const bool darcy = sim_.fluid.mode == FluidMode::Darcy;
+  sim_.surface_work.resize(ns, 0.0);
   for (std::size_t k = 0; k < ns; ++k) {
     const Surface& s = *sim_.surfaces[k];
     // The tool force includes the pore water's pressure on it (the same value on every rank).
@@ -107,14 +110,25 @@ void RunOutput::write_series_row() {
     double f[3];
     for (int d = 0; d < 3; ++d) f[d] = buf[3 + 6 * k + static_cast<std::size_t>(d)] + water[d];
     const double* t = &buf[3 + 6 * k + 3];
+    const Kinematics& kin = s.kinematics();
     if (s.is_tool())
       for (int d = 0; d < 3; ++d) row.push_back(s.offset()[d]);
+    if (s.is_tool() && kin.rotating()) row.push_back(s.pose().angle);
     for (int d = 0; d < 3; ++d) row.push_back(f[d]);
     if (s.is_tool()) {
       for (int d = 0; d < 3; ++d) row.push_back(t[d]);
-      // Power the tool delivers to the particles: -(force on tool) . velocity.
-      row.push_back(-(f[0] * s.kinematics().velocity[0] + f[1] * s.kinematics().velocity[1] +
-                      f[2] * s.kinematics().velocity[2]));
+      // Power the tool delivers to the particles: -(force on tool) . velocity, less
+      // (torque about the rotation centre) . omega for a rotating one. Velocity and
+      // omega are constant, so the power of the mean force is the mean power, and the
+      // work grows by it times the time since the last row.
+      double power = -(f[0] * kin.velocity[0] + f[1] * kin.velocity[1] + f[2] * kin.velocity[2]);
+      if (kin.rotating()) {
+        const Vec3 w = kin.omega();
+        power -= t[0] * w[0] + t[1] * w[1] + t[2] * w[2];
+      }
+      sim_.surface_work[k] += power * static_cast<double>(sums.steps) * sim_.dt();
+      row.push_back(power);
+      row.push_back(sim_.surface_work[k]);
       if (darcy)
         for (int d = 0; d < 3; ++d) row.push_back(water[d]);
     }
@@ -291,6 +305,7 @@ void RunOutput::write_checkpoint_now(const std::filesystem::path& file) {
   meta.next_gid = sim_.next_gid;
   meta.removed = sim_.removed;
   meta.rebuilds = sim_.rebuilds;
+  meta.surface_work = sim_.surface_work;
   meta.deck_yaml = deck_yaml_;
   meta.version = version();
   if (sim_.bonds.model.enabled) {

@@ -25,7 +25,8 @@ kerf_add_module(neighbor
   DEPENDS kerf_particles)
 
 kerf_add_module(geometry
-  SOURCES geometry/surface.cpp geometry/surface_contacts.cpp
+  SOURCES geometry/surface.cpp geometry/surface_contacts.cpp geometry/triangle_mesh.cpp geometry/stl_io.cpp
+          geometry/tool_generators.cpp
   DEPENDS kerf_contact)
 
 kerf_add_module(io

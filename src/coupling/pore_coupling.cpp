@@ -192,7 +192,8 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
   auto velocity = [&](int axis, const std::vector<double>& flux) {
     return [&, axis](int i, int j, int k) {
       const std::size_t a = at(i, j, k);
-      if (tool_of[a] >= 0) return tools[static_cast<std::size_t>(tool_of[a])].velocity[axis];
+      if (tool_of[a] >= 0)
+        return tools[static_cast<std::size_t>(tool_of[a])].velocity_at(grid_->centre(i, j, k))[axis];
       if (!(vs[a] > 0.0)) return 0.0;
       return flux[a] / vs[a] * smoothstep((vs[a] / volume - 0.5 * s) / (0.5 * s));
     };

@@ -6,6 +6,48 @@
 
 namespace kerf {
 
+void Surface::set_kinematics(const Kinematics& k) {
+  kin_ = k;
+  axis_reach_ = k.rotating() ? reach_from_axis(k.centre, k.axis) : 0.0;
+  set_time(0.0);
+}
+
+Pose Surface::pose() const {
+  if (kin_.rotating()) return pose_;
+  Pose p;
+  p.offset = offset_;
+  return p;
+}
+
+double Surface::signed_distance_at(const Vec3& c, const Pose& pose, Vec3& normal, Vec3& point) const {
+  if (!pose.rotating) return signed_distance(c, pose.offset, normal, point);
+  const double d = signed_distance(pose.to_rest(c), Vec3::Zero(), normal, point);
+  normal = pose.turn(normal);
+  point = pose.apply(point);
+  return d;
+}
+
+void Surface::triangulate(std::vector<Vec3>& points, std::vector<std::array<int, 3>>& tris) const {
+  if (!kin_.rotating()) {
+    triangulate_at(offset_, points, tris);
+    return;
+  }
+  const std::size_t first = points.size();
+  triangulate_at(Vec3::Zero(), points, tris);
+  for (std::size_t k = first; k < points.size(); ++k) points[k] = pose_.apply(points[k]);
+}
+
+double Surface::max_speed() const { return kin_.velocity.norm() + std::abs(kin_.rate) * axis_reach_; }
+
+double Surface::max_shift_since(double t0) const {
+  const double shift = (offset_ - kin_.offset(t0)).norm();
+  if (!kin_.rotating()) return shift;
+  // A point at distance r from the axis moves along a chord of at most r |dtheta|, and
+  // never more than the diameter 2 r, while the axis translates.
+  const double turned = std::abs(kin_.rate * (time_ - t0));
+  return shift + axis_reach_ * std::min(turned, 2.0);
+}
+
 PlaneWall::PlaneWall(std::string name, std::string key_path, int material, const Vec3& point,
                      const Vec3& normal)
     : Surface(std::move(name), std::move(key_path), material, false),
@@ -19,13 +61,16 @@ double PlaneWall::signed_distance(const Vec3& c, const Vec3& offset, Vec3& norma
   return d;
 }
 
-void PlaneWall::triangulate(std::vector<Vec3>& points, std::vector<std::array<int, 3>>& tris) const {
+double PlaneWall::reach_from_axis(const Vec3& /*centre*/, const Vec3& /*axis*/) const { return INFINITY; }
+
+void PlaneWall::triangulate_at(const Vec3& offset, std::vector<Vec3>& points,
+                               std::vector<std::array<int, 3>>& tris) const {
   // The plane clipped to the drawing box: project the box centre onto the plane and
   // span two in-plane axes over the box diagonal.
   const Vec3 centre = 0.5 * (draw_lo_ + draw_hi_);
   const double half = 0.5 * (draw_hi_ - draw_lo_).norm();
   if (half <= 0.0) return;
-  const Vec3 p0 = point_ + offset();
+  const Vec3 p0 = point_ + offset;
   const Vec3 c = centre - (centre - p0).dot(normal_) * normal_;
   Vec3 a = std::abs(normal_.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
   a = (a - a.dot(normal_) * normal_).normalized();
@@ -99,9 +144,26 @@ double BladeTool::signed_distance(const Vec3& c, const Vec3& offset, Vec3& norma
 }
 
 std::array<Vec3, 8> BladeTool::corners() const {
+  if (!kinematics().rotating()) return corners_at(offset());
+  std::array<Vec3, 8> out = corners_at(Vec3::Zero());
+  const Pose now = pose();
+  for (Vec3& c : out) c = now.apply(c);
+  return out;
+}
+
+double BladeTool::reach_from_axis(const Vec3& centre, const Vec3& axis) const {
+  double reach = 0.0;
+  for (const Vec3& c : corners_at(Vec3::Zero())) {
+    const Vec3 r = c - centre;
+    reach = std::max(reach, (r - r.dot(axis) * axis).norm());
+  }
+  return reach;
+}
+
+std::array<Vec3, 8> BladeTool::corners_at(const Vec3& offset) const {
   std::array<Vec3, 8> out;
   int k = 0;
-  const Vec3 origin = edge_ + offset();
+  const Vec3 origin = edge_ + offset;
   for (const double s : {0.0, -thickness_})
     for (const double u : {0.0, height_})
       for (const double w : {-0.5 * width_, 0.5 * width_})
@@ -109,9 +171,10 @@ std::array<Vec3, 8> BladeTool::corners() const {
   return out;
 }
 
-void BladeTool::triangulate(std::vector<Vec3>& points, std::vector<std::array<int, 3>>& tris) const {
+void BladeTool::triangulate_at(const Vec3& offset, std::vector<Vec3>& points,
+                               std::vector<std::array<int, 3>>& tris) const {
   const int base = static_cast<int>(points.size());
-  for (const Vec3& c : corners()) points.push_back(c);
+  for (const Vec3& c : corners_at(offset)) points.push_back(c);
   // corners: index = s*4 + u*2 + w with s (0 front, 1 back), u (0 low, 1 top), w (0, 1)
   const int quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1},
                            {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
@@ -124,7 +187,7 @@ void BladeTool::triangulate(std::vector<Vec3>& points, std::vector<std::array<in
 std::string BladeTool::describe() const {
   std::ostringstream s;
   s << "blade " << width_ << " x " << height_ << " x " << thickness_ << " m, edge at ("
-    << (edge_ + offset()).transpose() << ")";
+    << pose().apply(edge_).transpose() << ")";
   return s.str();
 }
 

@@ -381,6 +381,8 @@ void write_meta(const H5File& f, const CheckpointMeta& meta, int pair_stride, in
     for (std::size_t k = 0; k < meta.region_bonds_initial.size(); ++k)
       write_attribute(f, ("bonds_initial_region_" + std::to_string(k)).c_str(), meta.region_bonds_initial[k]);
   }
+  for (std::size_t k = 0; k < meta.surface_work.size(); ++k)
+    write_attribute(f, ("surface_work_" + std::to_string(k)).c_str(), meta.surface_work[k]);
 }
 
 CheckpointMeta read_meta(const H5File& f) {
@@ -411,6 +413,11 @@ CheckpointMeta read_meta(const H5File& f) {
       if (H5Aexists(f.file.get(), name.c_str()) <= 0) break;
       meta.region_bonds_initial.push_back(read_attribute<std::int64_t>(f, name.c_str()));
     }
+  }
+  for (std::size_t k = 0;; ++k) {
+    const std::string name = "surface_work_" + std::to_string(k);
+    if (H5Aexists(f.file.get(), name.c_str()) <= 0) break;
+    meta.surface_work.push_back(read_attribute<double>(f, name.c_str()));
   }
   return meta;
 }

@@ -8,7 +8,10 @@
 
 #include "kerf/core/error.hpp"
 #include "kerf/core/log.hpp"
+#include "kerf/geometry/stl_io.hpp"
 #include "kerf/geometry/surface.hpp"
+#include "kerf/geometry/tool_generators.hpp"
+#include "kerf/geometry/triangle_mesh.hpp"
 #include "kerf/io/checkpoint.hpp"
 #include "kerf/setup/bond_setup.hpp"
 #include "kerf/setup/particle_input.hpp"
@@ -126,18 +129,114 @@ void configure_walls(const DeckView& root, Simulation& sim) {
   }
 }
 
+/// Degrees to radians, in the order the blade always used (bit-identical angles).
+double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+
+/// The tool's motion: its velocity and the optional rotation (about `reference` unless
+/// rotation.center is given).
+Kinematics tool_kinematics(const DeckView& t, const Vec3& reference) {
+  Kinematics k;
+  k.velocity = t.vec3("velocity");
+  const DeckView rot = t.sub("rotation");
+  if (rot.has("axis")) {
+    const Vec3 axis = rot.vec3("axis");
+    if (!(axis.norm() > 0.0)) throw InputError(rot.key_path("axis"), "the rotation axis must not be zero");
+    k.axis = axis.normalized();
+  }
+  k.rate = rot.real("rate");
+  if (k.rate != 0.0 && !rot.has("axis"))
+    throw InputError(rot.key_path("rate"), "a rotation rate needs rotation.axis (the axis to turn about)");
+  k.centre = rot.has("center") ? rot.vec3("center") : reference;
+  return k;
+}
+
+/// An STL file read on rank 0 and sent to every rank (a bad file stops all of them).
+MeshData read_tool_stl(const Simulation& sim, const DeckView& t) {
+  MeshData m;
+  std::vector<Vec3> vertices;
+  std::vector<std::array<int, 3>> triangles;
+  sim.comm.on_root([&] {
+    try {
+      StlData stl = read_stl(t.path("file"));
+      vertices = std::move(stl.vertices);
+      triangles = std::move(stl.triangles);
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      throw InputError(t.key_path("file"), e.what());
+    }
+  });
+  sim.comm.broadcast(vertices);
+  sim.comm.broadcast(triangles);
+  m.vertices = std::move(vertices);
+  m.triangles = std::move(triangles);
+  return m;
+}
+
+/// The mesh of a mesh tool in its own frame (before position and orientation).
+MeshData tool_mesh(const Simulation& sim, const DeckView& t, const std::string& type) {
+  if (type == "mesh") {
+    MeshData m = read_tool_stl(sim, t);
+    for (Vec3& v : m.vertices) v *= t.real("scale");
+    return m;
+  }
+  auto count = [&](const char* key) { return static_cast<int>(t.integer(key)); };
+  if (type == "pick")
+    return pick_mesh(t.str("tip") == "wedge" ? PickTip::Wedge : PickTip::Cone, t.real("diameter"),
+                     radians(t.real("tip_angle")), t.real("length"), count("segments"));
+  if (type == "pdc_cutter")
+    return pdc_mesh(t.real("diameter"), t.real("thickness"), radians(t.real("back_rake")),
+                    t.real("chamfer_width"), radians(t.real("chamfer_angle")), count("segments"));
+  if (type == "cutter_head")
+    return cutter_head_mesh(count("blades"), t.real("radius"), t.real("blade_length"), t.real("blade_height"),
+                            t.real("blade_thickness"), radians(t.real("cutting_angle")), t.real("ring_width"),
+                            t.real("ring_thickness"), count("segments"));
+  const double seg_t = t.real("segment_thickness") > 0.0 ? t.real("segment_thickness") : t.real("thickness");
+  return saw_disc_mesh(t.real("diameter"), t.real("thickness"), count("segments"), t.real("segment_width"),
+                       t.real("segment_height"), seg_t, count("sides"));
+}
+
+std::unique_ptr<Surface> make_tool(const Simulation& sim, const DeckView& t, int mat) {
+  const std::string type = t.str("type");
+  if (type == "blade")
+    return std::make_unique<BladeTool>(t.str("name"), t.key_path(), mat, t.vec3("edge"), t.real("width"),
+                                       t.real("height"), t.real("thickness"), radians(t.real("angle")));
+  MeshData m;
+  Vec3 reference;
+  std::string what;
+  try {
+    if (type == "mesh_blade") {
+      m = blade_mesh(t.vec3("edge"), t.real("width"), t.real("height"), t.real("thickness"),
+                     radians(t.real("angle")));
+      reference = t.vec3("edge");
+      what = "mesh blade";
+    } else {
+      m = tool_mesh(sim, t, type);
+      reference = t.vec3("position");
+      place(m, reference, orientation_matrix(t.vec3("orientation")));
+      what = type == "mesh" ? "mesh from " + t.path("file").string() : type;
+    }
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    throw InputError(t.key_path(), e.what());
+  }
+  std::shared_ptr<const TriangleMesh> mesh;
+  try {
+    mesh = std::make_shared<const TriangleMesh>(std::move(m.vertices), std::move(m.triangles));
+  } catch (const Error& e) {
+    if (type == "mesh") throw InputError(t.key_path("file"), t.path("file").string() + ": " + e.what());
+    throw InputError(t.key_path(), e.what());
+  }
+  return std::make_unique<MeshTool>(t.str("name"), t.key_path(), mat, std::move(mesh), reference, what);
+}
+
 void configure_tools(const DeckView& root, Simulation& sim) {
   for (const DeckView& t : root.items("tools")) {
     const int mat = material_id(sim, t, "material");
-    if (t.str("type") == "blade") {
-      auto blade = std::make_unique<BladeTool>(t.str("name"), t.key_path(), mat, t.vec3("edge"),
-                                               t.real("width"), t.real("height"), t.real("thickness"),
-                                               t.real("angle") * std::numbers::pi / 180.0);
-      Kinematics k;
-      k.velocity = t.vec3("velocity");
-      blade->set_kinematics(k);
-      sim.surfaces.push_back(std::move(blade));
-    }
+    std::unique_ptr<Surface> tool = make_tool(sim, t, mat);
+    tool->set_kinematics(tool_kinematics(t, tool->rest_reference_point()));
+    sim.surfaces.push_back(std::move(tool));
   }
   // Surface names are series.csv column prefixes: they must be unique.
   for (std::size_t a = 0; a < sim.surfaces.size(); ++a)
@@ -356,7 +455,7 @@ void finalize_particle_dependent(const Deck& deck, Simulation& sim) {
 
   if (!(sim.guards.max_speed > 0.0)) {
     double v = 1.0;
-    for (const auto& s : sim.surfaces) v = std::max(v, s->kinematics().velocity.norm());
+    for (const auto& s : sim.surfaces) v = std::max(v, s->max_speed());
     v = std::max(v, std::sqrt(2.0 * sim.gravity.norm() * sim.box.length().maxCoeff()));
     sim.guards.max_speed = 20.0 * v;
   }

@@ -224,10 +224,23 @@ void declare_walls(Section& root) {
   box.param("material", Type::String).required_().doc_("material name");
 }
 
-void declare_tools(Section& root) {
-  Section& t = root.variant_list("tools", "type", "Rigid tools with prescribed motion.");
-  Section& blade = t.variant("blade", "a rectangular cutting blade (closed cuboid plate)");
-  blade.param("name", Type::String).default_("blade").doc_("name in series.csv");
+/// Keys every mesh tool has: its name, where it is put and how it moves.
+void declare_mesh_placement(Section& v, const std::string& default_name) {
+  v.param("name", Type::String).default_(default_name).doc_("name in series.csv");
+  v.param("position", Type::Vec3)
+      .unit_("m")
+      .default_("[0, 0, 0]")
+      .doc_("where the tool's own origin is at t = 0; the torque is reported about it");
+  v.param("orientation", Type::Vec3)
+      .unit_("deg")
+      .default_("[0, 0, 0]")
+      .doc_("rotations of the tool's frame about x, then y, then z (fixed axes)");
+  v.param("velocity", Type::Vec3).unit_("m/s").default_("[0, 0, 0]").doc_("prescribed velocity");
+  v.param("material", Type::String).required_().doc_("material name");
+}
+
+void declare_blade_keys(Section& blade, const std::string& default_name) {
+  blade.param("name", Type::String).default_(default_name).doc_("name in series.csv");
   blade.param("edge", Type::Vec3)
       .unit_("m")
       .required_()
@@ -243,6 +256,153 @@ void declare_tools(Section& root) {
       .doc_("blade angle from the horizontal; the working face looks along +x");
   blade.param("velocity", Type::Vec3).unit_("m/s").default_("[1, 0, 0]").doc_("prescribed velocity");
   blade.param("material", Type::String).required_().doc_("material name");
+}
+
+void declare_tools(Section& root) {
+  Section& t = root.variant_list("tools", "type",
+                                 "Rigid tools with prescribed motion: the analytic blade, or triangle meshes "
+                                 "(an STL file or a built-in shape; doc/physics.md \"Mesh tools\").");
+  Section& rot = t.record("rotation",
+                          "Rotation of any tool at a constant rate about an axis through a centre that moves "
+                          "with the tool's velocity (circular cutting, sawing: rotation plus haul).");
+  rot.param("rate", Type::Real)
+      .unit_("rad/s")
+      .default_("0")
+      .doc_("angular rate about the axis, right-handed; 0 = no rotation");
+  rot.param("axis", Type::Vec3).unit_("-").doc_("rotation axis (any length but zero; required with a rate)");
+  rot.param("center", Type::Vec3)
+      .unit_("m")
+      .doc_("a point on the axis at t = 0 (default: the blade's edge, a mesh tool's position)");
+  Section& blade = t.variant("blade", "a rectangular cutting blade (closed cuboid plate)");
+  declare_blade_keys(blade, "blade");
+  Section& mblade = t.variant("mesh_blade",
+                              "the blade's cuboid plate as a triangle mesh (the same keys and shape as type "
+                              "blade, through the mesh contact)");
+  declare_blade_keys(mblade, "mesh_blade");
+
+  Section& mesh = t.variant("mesh", "a triangle mesh read from an STL file (ASCII or binary)");
+  declare_mesh_placement(mesh, "tool");
+  mesh.param("file", Type::Path)
+      .required_()
+      .doc_("STL file; identical corners are welded into shared vertices");
+  mesh.param("scale", Type::Real)
+      .unit_("-")
+      .default_("1")
+      .positive()
+      .doc_("factor from the file's units to metres (0.001 for a file in mm)");
+
+  Section& pick =
+      t.variant("pick", "a point-attack pick or chisel: tip at position, body along the tool's +z");
+  declare_mesh_placement(pick, "pick");
+  pick.param("tip", Type::Choice)
+      .choices_({"cone", "wedge"})
+      .default_("cone")
+      .doc_("cone: conical point on a round shank; wedge: chisel edge along y on a square shank");
+  pick.param("diameter", Type::Real)
+      .unit_("m")
+      .required_()
+      .positive()
+      .doc_("shank diameter (wedge: its width)");
+  pick.param("tip_angle", Type::Real)
+      .unit_("deg")
+      .default_("80")
+      .min_(0.0, true)
+      .max_(180.0, true)
+      .doc_("apex angle of the cone, or angle between the wedge's faces");
+  pick.param("length", Type::Real).unit_("m").required_().positive().doc_("shank length behind the tip");
+  pick.param("segments", Type::Int).default_("32").min_(3).doc_("facets around the cone");
+
+  Section& pdc =
+      t.variant("pdc_cutter",
+                "a PDC cutter: a cylinder whose cutting face looks along +x, raked back; position is "
+                "the cutting tip (the lowest point of the face's rim and of the cutter)");
+  declare_mesh_placement(pdc, "pdc");
+  pdc.param("diameter", Type::Real).unit_("m").required_().positive().doc_("cutter diameter");
+  pdc.param("thickness", Type::Real).unit_("m").required_().positive().doc_("cutter length along its axis");
+  pdc.param("back_rake", Type::Real)
+      .unit_("deg")
+      .default_("20")
+      .min_(-90.0, true)
+      .max_(90.0, true)
+      .doc_(
+          "back-rake angle: the face normal is (cos b, 0, -sin b) before orientation (the body rises behind "
+          "the face)");
+  pdc.param("chamfer_width", Type::Real)
+      .unit_("m")
+      .default_("0")
+      .non_negative()
+      .doc_("radial width of the chamfer on the face's rim; 0 = none");
+  pdc.param("chamfer_angle", Type::Real)
+      .unit_("deg")
+      .default_("45")
+      .min_(0.0, true)
+      .max_(90.0, true)
+      .doc_("angle of the chamfer to the face (its depth along the axis is width tan(angle))");
+  pdc.param("segments", Type::Int).default_("48").min_(3).doc_("facets around the cylinder");
+
+  Section& head =
+      t.variant("cutter_head",
+                "the cutter head of a cutter-suction dredger: flat blades on a ring about the tool's "
+                "+z; give rotation.axis along that axis (the blades face the way a positive rate "
+                "turns them)");
+  declare_mesh_placement(head, "cutter_head");
+  head.param("blades", Type::Int).default_("6").min_(1).doc_("number of blades, evenly spaced");
+  head.param("radius", Type::Real)
+      .unit_("m")
+      .required_()
+      .positive()
+      .doc_("radius of the blades' cutting edges");
+  head.param("blade_length", Type::Real)
+      .unit_("m")
+      .required_()
+      .positive()
+      .doc_("blade length along the axis");
+  head.param("blade_height", Type::Real)
+      .unit_("m")
+      .required_()
+      .positive()
+      .doc_("blade length from the cutting edge inwards, up its face");
+  head.param("blade_thickness", Type::Real).unit_("m").required_().positive().doc_("blade plate thickness");
+  head.param("cutting_angle", Type::Real)
+      .unit_("deg")
+      .default_("45")
+      .min_(0.0, true)
+      .max_(180.0, true)
+      .doc_("angle of the blade's face to the cutting direction (the tangent)");
+  head.param("ring_width", Type::Real).unit_("m").required_().positive().doc_("radial width of the ring");
+  head.param("ring_thickness", Type::Real)
+      .unit_("m")
+      .required_()
+      .positive()
+      .doc_("axial thickness of the ring (below z = 0 of the tool's frame)");
+  head.param("segments", Type::Int).default_("64").min_(3).doc_("facets around the ring");
+
+  Section& saw = t.variant(
+      "saw_disc", "a diamond saw disc about the tool's +z, centred at position, with segments on its rim");
+  declare_mesh_placement(saw, "saw");
+  saw.param("diameter", Type::Real)
+      .unit_("m")
+      .required_()
+      .positive()
+      .doc_("disc diameter (without segments)");
+  saw.param("thickness", Type::Real).unit_("m").required_().positive().doc_("disc thickness");
+  saw.param("segments", Type::Int).default_("24").min_(0).doc_("number of segments, evenly spaced");
+  saw.param("segment_width", Type::Real)
+      .unit_("m")
+      .required_()
+      .positive()
+      .doc_("segment length along the rim");
+  saw.param("segment_height", Type::Real)
+      .unit_("m")
+      .required_()
+      .positive()
+      .doc_("how far a segment stands beyond the rim");
+  saw.param("segment_thickness", Type::Real)
+      .unit_("m")
+      .default_("0")
+      .non_negative()
+      .doc_("segment thickness along the axis; 0 = the disc's thickness");
+  saw.param("sides", Type::Int).default_("96").min_(3).doc_("facets around the disc");
 }
 
 void declare_output(Section& root) {

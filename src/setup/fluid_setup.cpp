@@ -53,6 +53,10 @@ std::vector<ToolShape> tool_shapes(const Simulation& sim) {
       return surf->signed_distance(x, n, p);
     };
     t.velocity = s->kinematics().velocity;
+    t.rotating = s->kinematics().rotating();
+    t.omega = s->kinematics().omega();
+    t.centre = s->reference_point();
+    t.max_speed = s->max_speed();
     s->triangulate(t.points, t.triangles);
     out.push_back(std::move(t));
   }
@@ -168,7 +172,7 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
   fl.permeability = spec.permeability(n_bed);
   double low = 1e300;
   for (const ToolShape& t : tools) {
-    fl.speed = std::max(fl.speed, t.velocity.norm());
+    fl.speed = std::max(fl.speed, t.max_speed);
     for (const Vec3& x : t.points) low = std::min(low, x.dot(up));
   }
   // The bed surface at cell resolution: stray grains above the bed do not count.

@@ -59,6 +59,14 @@ struct CouplingSpec {
 struct ToolShape {
   std::function<double(const Vec3&)> signed_distance;  ///< negative inside
   Vec3 velocity = Vec3::Zero();
+  Vec3 omega = Vec3::Zero();   ///< spin of a rotating tool [1/s]
+  Vec3 centre = Vec3::Zero();  ///< a point on its axis now
+  bool rotating = false;
+  double max_speed = 0.0;  ///< fastest point of the tool [m/s]
+  /// Velocity of the tool's material at x.
+  Vec3 velocity_at(const Vec3& x) const {
+    return rotating ? Vec3(velocity + omega.cross(x - centre)) : velocity;
+  }
   std::vector<Vec3> points;
   std::vector<std::array<int, 3>> triangles;
 };

@@ -1,22 +1,18 @@
 #pragma once
-// Rigid surfaces particles touch: walls (infinite planes) and tools (a blade now,
-// triangle meshes later). A surface is a shape with prescribed kinematics; the force
-// and torque the particles exert on it are accumulated for output.
+// Rigid surfaces particles touch: walls (infinite planes) and tools (the analytic blade
+// and triangle meshes, kerf/geometry/triangle_mesh.hpp). A surface is a shape with prescribed kinematics; the
+// force and torque the particles exert on it are accumulated for output.
 #include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "kerf/core/vec3.hpp"
+#include "kerf/geometry/kinematics.hpp"
 
 namespace kerf {
 
-/// Prescribed rigid motion: translation at constant velocity from t = 0. The pose at
-/// time t is formed as start + velocity * t (never incrementally) so it does not drift.
-struct Kinematics {
-  Vec3 velocity = Vec3::Zero();
-  Vec3 offset(double t) const { return velocity * t; }
-};
+class TriangleMesh;
 
 class Surface {
  public:
@@ -31,26 +27,60 @@ class Surface {
   int material() const { return material_; }
   bool is_tool() const { return is_tool_; }
   const Kinematics& kinematics() const { return kin_; }
-  void set_kinematics(const Kinematics& k) { kin_ = k; }
+  /// Sets the motion (and, for a rotating one, how far the shape reaches from the axis).
+  void set_kinematics(const Kinematics& k);
 
   /// Moves the surface to its pose at time t.
-  void set_time(double t) { offset_ = kin_.offset(t); }
+  void set_time(double t) {
+    time_ = t;
+    offset_ = kin_.offset(t);
+    if (kin_.rotating()) pose_ = kin_.pose(t);
+  }
   const Vec3& offset() const { return offset_; }
+  /// The pose now (translation only: offset() alone).
+  Pose pose() const;
 
-  /// Signed distance from point c to the surface displaced by `offset` (negative inside a
-  /// solid tool or behind a wall), with the unit normal pointing from the surface
-  /// towards c and the nearest surface point.
+  /// Signed distance from point c to the rest shape displaced by `offset` (negative
+  /// inside a solid tool or behind a wall), with the unit normal pointing from the
+  /// surface towards c and the nearest surface point.
   virtual double signed_distance(const Vec3& c, const Vec3& offset, Vec3& normal, Vec3& point) const = 0;
+  /// The same at any pose: a rotating pose maps c to the rest frame and the answer back.
+  double signed_distance_at(const Vec3& c, const Pose& pose, Vec3& normal, Vec3& point) const;
   double signed_distance(const Vec3& c, Vec3& normal, Vec3& point) const {
+    if (kin_.rotating()) return signed_distance_at(c, pose_, normal, point);
     return signed_distance(c, offset_, normal, point);
   }
-  /// Velocity of the surface material at a point on it.
-  Vec3 velocity_at(const Vec3& /*point*/) const { return kin_.velocity; }
-  /// Point about which the torque is reported, at the current pose.
-  virtual Vec3 reference_point() const { return offset_; }
+  /// Velocity of the surface material at a point on it: v + omega x (point - centre).
+  Vec3 velocity_at(const Vec3& point) const {
+    if (!kin_.rotating()) return kin_.velocity;
+    return kin_.velocity_at(point, pose_.centre);
+  }
+  /// Point about which the torque is reported, at the current pose: the shape's own
+  /// reference point, or the rotation centre of a rotating surface (so that the power is
+  /// F . v + T . omega).
+  Vec3 reference_point() const {
+    if (kin_.rotating()) return pose_.centre;
+    return rest_reference_point() + offset_;
+  }
+  /// Reference point of the shape at t = 0.
+  virtual Vec3 rest_reference_point() const { return Vec3::Zero(); }
   /// Triangulated shape at the current pose for visual output (may be empty).
-  virtual void triangulate(std::vector<Vec3>& points, std::vector<std::array<int, 3>>& tris) const = 0;
+  void triangulate(std::vector<Vec3>& points, std::vector<std::array<int, 3>>& tris) const;
+  /// Triangulated rest shape displaced by `offset`.
+  virtual void triangulate_at(const Vec3& offset, std::vector<Vec3>& points,
+                              std::vector<std::array<int, 3>>& tris) const = 0;
+  /// Largest distance of any point of the shape (at rest) from the line through `centre`
+  /// along unit `axis`; infinite for unbounded shapes.
+  virtual double reach_from_axis(const Vec3& centre, const Vec3& axis) const = 0;
+  /// The triangle mesh of a mesh tool (its contacts go through the mesh loop), else null.
+  virtual const TriangleMesh* mesh() const { return nullptr; }
   virtual std::string describe() const = 0;
+
+  /// Fastest speed of any point of the surface [m/s].
+  double max_speed() const;
+  /// An upper bound of how far any point of the surface has moved since time t0 (the
+  /// list-rebuild criterion): the translation plus |omega| (t - t0) times the reach.
+  double max_shift_since(double t0) const;
 
   // Force and torque the particles exert on the surface during the current step
   // (this rank's share; the step loop reduces over ranks).
@@ -63,16 +93,22 @@ class Surface {
   int material_;
   bool is_tool_;
   Kinematics kin_;
+  double time_ = 0.0;
   Vec3 offset_ = Vec3::Zero();
+  Pose pose_;                ///< current pose, kept up to date for rotating surfaces only
+  double axis_reach_ = 0.0;  ///< reach_from_axis of the rotation (rotating surfaces)
 };
 
 /// Infinite plane through `point` with unit `normal` pointing into the particle side.
 class PlaneWall final : public Surface {
  public:
   PlaneWall(std::string name, std::string key_path, int material, const Vec3& point, const Vec3& normal);
+  using Surface::signed_distance;
   double signed_distance(const Vec3& c, const Vec3& offset, Vec3& normal, Vec3& point) const override;
-  Vec3 reference_point() const override { return point_ + offset(); }
-  void triangulate(std::vector<Vec3>& points, std::vector<std::array<int, 3>>& tris) const override;
+  Vec3 rest_reference_point() const override { return point_; }
+  void triangulate_at(const Vec3& offset, std::vector<Vec3>& points,
+                      std::vector<std::array<int, 3>>& tris) const override;
+  double reach_from_axis(const Vec3& centre, const Vec3& axis) const override;
   std::string describe() const override;
   /// Extent used only for drawing the (infinite) plane.
   void set_draw_extent(const Vec3& lo, const Vec3& hi) {
@@ -94,12 +130,18 @@ class BladeTool final : public Surface {
  public:
   BladeTool(std::string name, std::string key_path, int material, const Vec3& edge, double width,
             double height, double thickness, double angle_rad);
+  using Surface::signed_distance;
   double signed_distance(const Vec3& c, const Vec3& offset, Vec3& normal, Vec3& point) const override;
-  Vec3 reference_point() const override { return edge_ + offset(); }
-  void triangulate(std::vector<Vec3>& points, std::vector<std::array<int, 3>>& tris) const override;
+  Vec3 rest_reference_point() const override { return edge_; }
+  void triangulate_at(const Vec3& offset, std::vector<Vec3>& points,
+                      std::vector<std::array<int, 3>>& tris) const override;
+  double reach_from_axis(const Vec3& centre, const Vec3& axis) const override;
   std::string describe() const override;
   /// The 8 corners at the current pose (tests, overlap checks).
   std::array<Vec3, 8> corners() const;
+  /// The 8 corners of the rest shape displaced by `offset`: index s*4 + u*2 + w with s
+  /// (0 working face, 1 back), u (0 cutting edge, 1 top), w (0 at -width/2, 1 at +width/2).
+  std::array<Vec3, 8> corners_at(const Vec3& offset) const;
 
  private:
   Vec3 edge_;

@@ -3,13 +3,22 @@
 // (built at list time), and the force loop over them, compiled per contact law. The
 // lists are walked surface by surface, so each particle adds its surface forces in
 // surface order on any rank count.
+//
+// A wall or the analytic blade has one contact per particle, its history keyed (gid,
+// surface). A mesh tool may touch a particle at several features (a concave corner): each
+// contact has a slot of its own, its history keyed (gid, surface + kSurfaceKeyStride *
+// (feature + 1)). A slot follows its contact from feature to feature while it moves to
+// one sharing a vertex with the last (a sphere sliding across a flat mesh keeps its
+// tangential spring from triangle to triangle).
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "kerf/contact/contact_batch.hpp"
 #include "kerf/contact/contact_kinematics.hpp"
 #include "kerf/contact/pair_coeffs.hpp"
 #include "kerf/geometry/surface.hpp"
+#include "kerf/geometry/triangle_mesh.hpp"
 #include "kerf/particles/history_records.hpp"
 #include "kerf/particles/pair_list.hpp"
 #include "kerf/particles/particle_store.hpp"
@@ -18,9 +27,16 @@ namespace kerf {
 
 using SurfaceSet = std::vector<std::unique_ptr<Surface>>;
 
+/// Surface record keys: (gid, surface) for walls and the blade; a mesh contact's second
+/// key is surface + kSurfaceKeyStride * (feature + 1).
+constexpr std::int64_t kSurfaceKeyStride = std::int64_t{1} << 20;
+/// Contact slots per particle on a mesh tool (more contacts at once go without history).
+constexpr int kMeshSlots = 4;
+
 /// Lists, per surface, the owned particles whose x_list_ref is within radius + skin of
-/// the surface at its pose `offsets[s]`; attaches history records keyed (gid, surface).
-void build_surface_lists(const ParticleStore& p, const SurfaceSet& surfaces, const std::vector<Vec3>& offsets,
+/// the surface at its pose `poses[s]` (with their candidate triangles on a mesh);
+/// attaches their history records.
+void build_surface_lists(const ParticleStore& p, const SurfaceSet& surfaces, const std::vector<Pose>& poses,
                          double skin, int stride, const HistoryRecords& records,
                          std::vector<SurfaceList>& lists);
 
@@ -34,6 +50,87 @@ struct SurfaceForceStats {
   int worst_surface = -1;
 };
 
+/// One particle-surface contact through the contact law: forces and torques on both.
+template <class Law, ContactFeatures F>
+inline void surface_contact(ParticleStore& p, std::uint32_t i, Surface& surf, const Vec3& ref, bool spin,
+                            const Vec3& omega, const PairCoeffs& coeffs, const Vec3& normal,
+                            const Vec3& point, double overlap, double dt, double* h, SurfaceForceStats& stats,
+                            int s) {
+  const double r = p.radius[i];
+  ContactKinematics kin;
+  kin.n = normal;
+  kin.overlap = overlap;
+  kin.r_eff = r;
+  kin.m_eff = p.mass[i];
+  const double c = r - 0.5 * kin.overlap;
+  kin.v_rel = p.v[i] - (c * p.omega[i]).cross(normal) - surf.velocity_at(point);
+  // A rotating tool's spin is subtracted from the particle's for rolling resistance.
+  if constexpr (F.rolling) kin.omega_rel = spin ? Vec3(p.omega[i] - omega) : p.omega[i];
+  const ContactForce cf = Law::template compute<F>(coeffs, kin, dt, h);
+  const Vec3 force = cf.normal * normal + cf.tangential;
+  p.f[i] += force;
+  surf.step_force -= force;
+  if constexpr (F.rolling) {
+    p.torque[i] += c * (-normal).cross(cf.tangential) + cf.rolling;
+    surf.step_torque -= (point - ref).cross(force) + cf.rolling;
+  } else {
+    p.torque[i] += c * (-normal).cross(cf.tangential);
+    surf.step_torque -= (point - ref).cross(force);
+  }
+  ++stats.contacts;
+  const double ratio = kin.overlap / r;
+  if (ratio > stats.max_overlap_ratio) {
+    stats.max_overlap_ratio = ratio;
+    stats.worst_gid = p.gid[i];
+    stats.worst_surface = s;
+  }
+}
+
+/// Matches this step's contacts of a particle with a mesh (ascending features) to its
+/// slots: the same feature first, then a slot whose feature shares a vertex with the new
+/// one (it moved on), then a free slot; slots left over are freed. slot[c] = -1: none.
+void match_mesh_slots(const TriangleMesh& mesh, std::span<const MeshContact> found, std::int32_t* feature,
+                      double* history, int stride, std::vector<int>& slot);
+
+/// The contacts of the particles listed near a mesh tool.
+template <class Law, ContactFeatures F>
+void compute_mesh_forces(ParticleStore& p, Surface& surf, SurfaceList& list, const PairTable& table,
+                         double dt, int s, SurfaceForceStats& stats) {
+  const TriangleMesh& mesh = *surf.mesh();
+  const Pose pose = surf.pose();
+  const Vec3 ref = surf.reference_point();
+  const bool spin = surf.kinematics().rotating();
+  const Vec3 omega = surf.kinematics().omega();
+  const int smat = surf.material();
+  const int slots = list.slots;
+  thread_local MeshScratch scratch;
+  thread_local std::vector<MeshContact> found;
+  thread_local std::vector<int> slot;
+  thread_local std::vector<double> spare;
+  for (std::size_t k = 0; k < list.particle.size(); ++k) {
+    const std::uint32_t i = list.particle[k];
+    const std::span<const std::uint32_t> cand(list.cand.data() + list.cand_start[k],
+                                              list.cand_start[k + 1] - list.cand_start[k]);
+    mesh.contacts(pose.to_rest(p.x[i]), p.radius[i], cand, scratch, found);
+    std::int32_t* feature = list.feature.data() + k * static_cast<std::size_t>(slots);
+    double* history = list.slot_hist(k, 0);
+    match_mesh_slots(mesh, found, feature, history, list.stride, slot);
+    const PairCoeffs& coeffs = table.surface(p.material[i], smat);
+    for (std::size_t c = 0; c < found.size(); ++c) {
+      double* h = history;
+      if (slot[c] >= 0) {
+        h += static_cast<std::ptrdiff_t>(slot[c]) * list.stride;
+      } else {
+        spare.assign(static_cast<std::size_t>(list.stride), 0.0);
+        h = spare.data();
+      }
+      const MeshContact& m = found[c];
+      surface_contact<Law, F>(p, i, surf, ref, spin, omega, coeffs, pose.turn(m.normal), pose.apply(m.point),
+                              p.radius[i] - m.distance, dt, h, stats, s);
+    }
+  }
+}
+
 /// compute_surface_forces with the optional contact parts F compiled in.
 template <class Law, ContactFeatures F>
 SurfaceForceStats compute_surface_forces_with(ParticleStore& p, SurfaceSet& surfaces,
@@ -43,10 +140,16 @@ SurfaceForceStats compute_surface_forces_with(ParticleStore& p, SurfaceSet& surf
   for (std::size_t s = 0; s < surfaces.size(); ++s) {
     Surface& surf = *surfaces[s];
     SurfaceList& list = lists[s];
-    const Vec3 ref = surf.reference_point();
-    const int smat = surf.material();
     surf.step_force.setZero();
     surf.step_torque.setZero();
+    if (surf.mesh() != nullptr) {
+      compute_mesh_forces<Law, F>(p, surf, list, table, dt, static_cast<int>(s), stats);
+      continue;
+    }
+    const Vec3 ref = surf.reference_point();
+    const bool spin = surf.kinematics().rotating();
+    const Vec3 omega = surf.kinematics().omega();
+    const int smat = surf.material();
     for (std::size_t k = 0; k < list.particle.size(); ++k) {
       const std::uint32_t i = list.particle[k];
       double* h = list.hist(k);
@@ -57,33 +160,8 @@ SurfaceForceStats compute_surface_forces_with(ParticleStore& p, SurfaceSet& surf
         std::fill(h, h + list.stride, 0.0);
         continue;
       }
-      ContactKinematics kin;
-      kin.n = normal;
-      kin.overlap = r - d;
-      kin.r_eff = r;
-      kin.m_eff = p.mass[i];
-      const double c = r - 0.5 * kin.overlap;
-      kin.v_rel = p.v[i] - (c * p.omega[i]).cross(normal) - surf.velocity_at(point);
-      // Walls and tools do not rotate.
-      if constexpr (F.rolling) kin.omega_rel = p.omega[i];
-      const ContactForce cf = Law::template compute<F>(table.surface(p.material[i], smat), kin, dt, h);
-      const Vec3 force = cf.normal * normal + cf.tangential;
-      p.f[i] += force;
-      surf.step_force -= force;
-      if constexpr (F.rolling) {
-        p.torque[i] += c * (-normal).cross(cf.tangential) + cf.rolling;
-        surf.step_torque -= (point - ref).cross(force) + cf.rolling;
-      } else {
-        p.torque[i] += c * (-normal).cross(cf.tangential);
-        surf.step_torque -= (point - ref).cross(force);
-      }
-      ++stats.contacts;
-      const double ratio = kin.overlap / r;
-      if (ratio > stats.max_overlap_ratio) {
-        stats.max_overlap_ratio = ratio;
-        stats.worst_gid = p.gid[i];
-        stats.worst_surface = static_cast<int>(s);
-      }
+      surface_contact<Law, F>(p, i, surf, ref, spin, omega, table.surface(p.material[i], smat), normal, point,
+                              r - d, dt, h, stats, static_cast<int>(s));
     }
   }
   return stats;

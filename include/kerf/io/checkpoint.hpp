@@ -34,6 +34,8 @@ struct CheckpointMeta {
   /// Bonds made at installation, in all and per damage region (absent: -1 and empty).
   std::int64_t bonds_initial = -1;
   std::vector<std::int64_t> region_bonds_initial;
+  /// Work done by each surface so far [J] (series.csv <name>_work; absent: empty).
+  std::vector<double> surface_work;
 };
 
 /// This rank's block of a field on a structured grid of dims cells: cells lo .. lo + n - 1

@@ -56,11 +56,23 @@ struct PairList {
 
 /// Particles near one wall or tool (owned only, in local-index = global-id order) and
 /// the history of each of those contacts.
+///
+/// A mesh tool (several contacts per particle) has `slots` contact slots per listed
+/// particle, each with the mesh feature it touches (-1 when free) and its own history,
+/// and the candidate triangles of each listed particle (cand_start/cand, found at list
+/// time within radius + skin).
 struct SurfaceList {
   int stride = 0;
+  int slots = 1;
   std::vector<std::uint32_t> particle;
-  std::vector<double> history;
+  std::vector<double> history;  ///< stride per slot, slots per particle
+  std::vector<std::int32_t> feature;
+  std::vector<std::uint32_t> cand_start, cand;
   double* hist(std::size_t k) { return history.data() + k * static_cast<std::size_t>(stride); }
+  double* slot_hist(std::size_t k, int slot) {
+    return history.data() + (k * static_cast<std::size_t>(slots) + static_cast<std::size_t>(slot)) *
+                                static_cast<std::size_t>(stride);
+  }
 };
 
 }  // namespace kerf
