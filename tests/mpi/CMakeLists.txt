@@ -107,3 +107,21 @@ add_test(NAME bonded_restart_from_np2_on_np3
           $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/bonded_cut.yaml)
 set_tests_properties(bonded_restart_from_np2_on_np3 PROPERTIES LABELS mpi FIXTURES_REQUIRED bonded_ranks
   PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+
+# Mesh tools: a saw disc turning while it is fed (rotation plus haul) and a conical pick
+# through the gas_cut scene must give the same bits on 1 and 2 ranks (contacts on mesh
+# faces, edges and vertices, several slots per particle); a restart from step 1000 on 2
+# ranks continues them bit-exactly, with the same series.csv (work included) and VTK.
+add_test(NAME mesh_tools_np1
+  COMMAND ${SUPPORT}/run_compare.sh 1 ${WORK}/mesh_np1 - $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/mesh_cut.yaml
+          --set output.vtk_interval=500)
+set_tests_properties(mesh_tools_np1 PROPERTIES LABELS mpi FIXTURES_SETUP mesh ENVIRONMENT "${KERF_TEST_ENV}"
+  TIMEOUT 300)
+add_test(NAME mesh_tools_np2
+  COMMAND ${SUPPORT}/run_compare.sh 2 ${WORK}/mesh_np2 ${WORK}/mesh_np1/checkpoint/ckpt_000000002000.h5
+          $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/mesh_cut.yaml)
+add_test(NAME mesh_tools_restart_np2
+  COMMAND ${SUPPORT}/restart_check.sh 2 ${WORK}/mesh_np1 ${WORK}/mesh_restart_np2 1000
+          $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/mesh_cut.yaml --set output.vtk_interval=500)
+set_tests_properties(mesh_tools_np2 mesh_tools_restart_np2 PROPERTIES LABELS mpi FIXTURES_REQUIRED mesh
+  PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)

@@ -3,6 +3,7 @@ kerf_gtest(test_io SOURCES test_io.cpp DEPENDS kerf_io VTK::IOParallelXML MPI_MA
 kerf_gtest(test_contact_laws SOURCES test_contact_laws.cpp DEPENDS kerf_contact)
 kerf_gtest(test_neighbor SOURCES test_neighbor.cpp DEPENDS kerf_neighbor)
 kerf_gtest(test_geometry SOURCES test_geometry.cpp DEPENDS kerf_geometry)
+kerf_gtest(test_mesh SOURCES test_mesh.cpp DEPENDS kerf_geometry)
 kerf_gtest(test_pack SOURCES test_pack.cpp DEPENDS kerf_particles)
 kerf_gtest(test_partitioner SOURCES test_partitioner.cpp DEPENDS kerf_parallel)
 kerf_gtest(test_contact_batch SOURCES test_contact_batch.cpp DEPENDS kerf_contact)

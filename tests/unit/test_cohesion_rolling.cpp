@@ -173,7 +173,7 @@ TEST(Cohesion, ParticleWallPullOffUsesAdhesion) {
   surfaces.push_back(std::make_unique<PlaneWall>("floor", "walls[0]", 1, Vec3::Zero(), Vec3::UnitZ()));
   std::vector<SurfaceList> lists;
   const int stride = HertzMindlin::kHistorySize;
-  build_surface_lists(p, surfaces, {Vec3::Zero()}, r, stride, HistoryRecords{}, lists);
+  build_surface_lists(p, surfaces, {Pose{}}, r, stride, HistoryRecords{}, lists);
   ASSERT_EQ(lists[0].particle.size(), 1u);
   const double e_star = table.surface(0, 1).e_star;
   auto delta_star = [&](double k) { return std::pow(k * kPi * std::sqrt(r) / (2.0 * e_star), 2); };

@@ -1,0 +1,9 @@
+# expect: tools\[0\]\.file: STL file not found: .*no_such_tool\.stl
+name: bad
+domain: {lo: [0, 0, 0], hi: [0.03, 0.03, 0.03], periodic: [true, true, false]}
+time: {steps: 10}
+materials:
+  grain: {density: 2650, youngs_modulus: 5.0e7, poisson_ratio: 0.3, restitution: 0.6, friction: 0.4}
+particles: {source: file, file: ../../data/gas_2k.csv, material: grain}
+tools:
+  - {type: mesh, file: no_such_tool.stl, scale: 0.001, position: [0.015, 0.015, 0.035], material: grain}
