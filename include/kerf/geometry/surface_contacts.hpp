@@ -50,7 +50,8 @@ struct SurfaceForceStats {
   int worst_surface = -1;
 };
 
-/// One particle-surface contact through the contact law: forces and torques on both.
+/// One particle-mesh contact through the contact law: forces and torques on both (the
+/// wall loop below writes the same out in place).
 template <class Law, ContactFeatures F>
 inline void surface_contact(ParticleStore& p, std::uint32_t i, Surface& surf, const Vec3& ref, bool spin,
                             const Vec3& omega, const PairCoeffs& coeffs, const Vec3& normal,
@@ -92,10 +93,11 @@ inline void surface_contact(ParticleStore& p, std::uint32_t i, Surface& surf, co
 void match_mesh_slots(const TriangleMesh& mesh, std::span<const MeshContact> found, std::int32_t* feature,
                       double* history, int stride, std::vector<int>& slot);
 
-/// The contacts of the particles listed near a mesh tool.
+/// The contacts of the particles listed near mesh tool s.
 template <class Law, ContactFeatures F>
-void compute_mesh_forces(ParticleStore& p, Surface& surf, SurfaceList& list, const PairTable& table,
-                         double dt, int s, SurfaceForceStats& stats) {
+SurfaceForceStats compute_mesh_forces(ParticleStore& p, Surface& surf, SurfaceList& list,
+                                      const PairTable& table, double dt, int s) {
+  SurfaceForceStats stats;
   const TriangleMesh& mesh = *surf.mesh();
   const Pose pose = surf.pose();
   const Vec3 ref = surf.reference_point();
@@ -129,6 +131,7 @@ void compute_mesh_forces(ParticleStore& p, Surface& surf, SurfaceList& list, con
                               p.radius[i] - m.distance, dt, h, stats, s);
     }
   }
+  return stats;
 }
 
 /// compute_surface_forces with the optional contact parts F compiled in.
@@ -143,25 +146,62 @@ SurfaceForceStats compute_surface_forces_with(ParticleStore& p, SurfaceSet& surf
     surf.step_force.setZero();
     surf.step_torque.setZero();
     if (surf.mesh() != nullptr) {
-      compute_mesh_forces<Law, F>(p, surf, list, table, dt, static_cast<int>(s), stats);
+      // Its own stats: `stats` must not escape, or the wall loop below would store and
+      // reload it around every virtual call.
+      const SurfaceForceStats m = compute_mesh_forces<Law, F>(p, surf, list, table, dt, static_cast<int>(s));
+      stats.contacts += m.contacts;
+      if (m.max_overlap_ratio > stats.max_overlap_ratio) {
+        stats.max_overlap_ratio = m.max_overlap_ratio;
+        stats.worst_gid = m.worst_gid;
+        stats.worst_surface = m.worst_surface;
+      }
       continue;
     }
+    // Written out rather than through surface_contact(): the wall loop is hot, and
+    // this way it compiles as tight as it did before mesh tools and rotation.
     const Vec3 ref = surf.reference_point();
-    const bool spin = surf.kinematics().rotating();
-    const Vec3 omega = surf.kinematics().omega();
+    const Kinematics& motion = surf.kinematics();
+    const bool spin = motion.rotating();
+    const Vec3 omega = motion.omega();
+    const Vec3 offset = surf.offset(), velocity = motion.velocity;
     const int smat = surf.material();
     for (std::size_t k = 0; k < list.particle.size(); ++k) {
       const std::uint32_t i = list.particle[k];
       double* h = list.hist(k);
       Vec3 normal, point;
-      const double d = surf.signed_distance(p.x[i], normal, point);
+      const double d = spin ? surf.signed_distance(p.x[i], normal, point)
+                            : surf.signed_distance(p.x[i], offset, normal, point);
       const double r = p.radius[i];
       if (d >= r) {
         std::fill(h, h + list.stride, 0.0);
         continue;
       }
-      surface_contact<Law, F>(p, i, surf, ref, spin, omega, table.surface(p.material[i], smat), normal, point,
-                              r - d, dt, h, stats, static_cast<int>(s));
+      ContactKinematics kin;
+      kin.n = normal;
+      kin.overlap = r - d;
+      kin.r_eff = r;
+      kin.m_eff = p.mass[i];
+      const double c = r - 0.5 * kin.overlap;
+      kin.v_rel = p.v[i] - (c * p.omega[i]).cross(normal) - (spin ? surf.velocity_at(point) : velocity);
+      if constexpr (F.rolling) kin.omega_rel = spin ? Vec3(p.omega[i] - omega) : p.omega[i];
+      const ContactForce cf = Law::template compute<F>(table.surface(p.material[i], smat), kin, dt, h);
+      const Vec3 force = cf.normal * normal + cf.tangential;
+      p.f[i] += force;
+      surf.step_force -= force;
+      if constexpr (F.rolling) {
+        p.torque[i] += c * (-normal).cross(cf.tangential) + cf.rolling;
+        surf.step_torque -= (point - ref).cross(force) + cf.rolling;
+      } else {
+        p.torque[i] += c * (-normal).cross(cf.tangential);
+        surf.step_torque -= (point - ref).cross(force);
+      }
+      ++stats.contacts;
+      const double ratio = kin.overlap / r;
+      if (ratio > stats.max_overlap_ratio) {
+        stats.max_overlap_ratio = ratio;
+        stats.worst_gid = p.gid[i];
+        stats.worst_surface = static_cast<int>(s);
+      }
     }
   }
   return stats;
