@@ -230,7 +230,9 @@ void declare_mesh_placement(Section& v, const std::string& default_name) {
   v.param("position", Type::Vec3)
       .unit_("m")
       .default_("[0, 0, 0]")
-      .doc_("where the tool's own origin is at t = 0; the torque is reported about it");
+      .doc_(
+          "where the tool's own origin is at t = 0; the torque is reported about it (a rotating tool's about "
+          "its rotation center)");
   v.param("orientation", Type::Vec3)
       .unit_("deg")
       .default_("[0, 0, 0]")

@@ -16,6 +16,7 @@
 
 #include <unistd.h>
 
+#include "kerf/contact/contact_batch.hpp"
 #include "kerf/contact/hertz_mindlin.hpp"
 #include "kerf/core/error.hpp"
 #include "kerf/geometry/stl_io.hpp"
@@ -49,9 +50,13 @@ Material steel() {
   return m;
 }
 
-PairTable table() {
+/// The grain on steel, optionally with adhesion (clay on steel) and rolling resistance.
+PairTable table(double adhesion = 0.0, double rolling_friction = 0.0) {
   MaterialTable t;
-  t.add(grain());
+  Material g = grain();
+  g.adhesion = adhesion;
+  g.rolling_friction = rolling_friction;
+  t.add(g);
   t.add(steel());
   return PairTable(t, {});
 }
@@ -86,26 +91,30 @@ struct OneSurface {
   ParticleStore p;
   SurfaceSet surfaces;
   std::vector<SurfaceList> lists;
-  PairTable t = table();
+  PairTable t;
   static constexpr int kStride = HertzMindlin::kHistorySize;
+  int stride = kStride;
 
-  OneSurface(std::unique_ptr<Surface> s, const Vec3& x, double r, const Vec3& v = Vec3::Zero()) {
-    p.add_owned(0, 0, r, sphere_mass(2650.0, r), x, v);
+  OneSurface(std::unique_ptr<Surface> s, const Vec3& x, double r, const Vec3& v = Vec3::Zero(),
+             PairTable with = table())
+      : t(std::move(with)) {
+    if (t.rolling()) stride = kStride + kRollingHistory;
+    p.add_owned(0, 0, r, sphere_mass(2650.0, r), x, v, Vec3(30.0, -20.0, 10.0));
     surfaces.push_back(std::move(s));
     rebuild(r);
   }
   /// A list rebuild: the history goes through records, as in the step loop.
   void rebuild(double skin) {
     HistoryRecords records;
-    records.stride = kStride;
+    records.stride = stride;
     if (!lists.empty()) collect_surface_history(p, lists, records);
     p.x_list_ref[0] = p.x[0];
-    build_surface_lists(p, surfaces, {surfaces[0]->pose()}, skin, kStride, records, lists);
+    build_surface_lists(p, surfaces, {surfaces[0]->pose()}, skin, stride, records, lists);
   }
   SurfaceForceStats step(double dt = 1e-6) {
     p.f[0].setZero();
     p.torque[0].setZero();
-    return compute_surface_forces<HertzMindlin>(p, surfaces, lists, t, dt, kStride);
+    return compute_surface_forces<HertzMindlin>(p, surfaces, lists, t, dt, stride);
   }
 };
 
@@ -203,25 +212,33 @@ TEST(Kinematics, RotatingBladeIsTheRestBladeSeenFromTheRotatedPoint) {
 // --- contacts ----------------------------------------------------------------------------------
 
 // A face hit: the same force as the plane wall, bit for bit, over a loading and sliding
-// history (the tangential spring included).
+// history (the tangential spring included), with the plain law, with adhesion (clay on
+// steel, 66 kPa) and with adhesion and rolling resistance.
 TEST(MeshContact, FaceHitGivesThePlaneForceBitForBit) {
   const double r = 1e-3;
   const Vec3 x0(0.31, 0.47, r - 2e-5);
   const Vec3 v(0.05, 0.02, -0.01);
-  OneSurface plane(std::make_unique<PlaneWall>("floor", "walls[0]", 1, Vec3::Zero(), Vec3::UnitZ()), x0, r,
-                   v);
-  OneSurface mesh(mesh_tool(flat_grid(1, 1.0, 0.0)), x0, r, v);
-  ASSERT_EQ(mesh.lists[0].particle.size(), 1u);
-  for (int s = 0; s < 200; ++s) {
-    for (OneSurface* o : {&plane, &mesh}) o->p.x[0] += v * 1e-6;
-    const auto sp = plane.step(), sm = mesh.step();
-    ASSERT_EQ(sm.contacts, 1u);
-    ASSERT_EQ(sp.contacts, 1u);
-    ASSERT_TRUE(plane.p.f[0] == mesh.p.f[0]) << "step " << s;
-    ASSERT_TRUE(plane.p.torque[0] == mesh.p.torque[0]) << "step " << s;
-    ASSERT_TRUE(plane.surfaces[0]->step_force == mesh.surfaces[0]->step_force);
+  for (const auto& [adhesion, rolling] : {std::pair{0.0, 0.0}, std::pair{66e3, 0.0}, std::pair{66e3, 0.3}}) {
+    const PairTable t = table(adhesion, rolling);
+    OneSurface plane(std::make_unique<PlaneWall>("floor", "walls[0]", 1, Vec3::Zero(), Vec3::UnitZ()), x0, r,
+                     v, t);
+    OneSurface mesh(mesh_tool(flat_grid(1, 1.0, 0.0)), x0, r, v, t);
+    ASSERT_EQ(mesh.lists[0].particle.size(), 1u);
+    for (int s = 0; s < 200; ++s) {
+      for (OneSurface* o : {&plane, &mesh}) o->p.x[0] += v * 1e-6;
+      const auto sp = plane.step(), sm = mesh.step();
+      ASSERT_EQ(sm.contacts, 1u);
+      ASSERT_EQ(sp.contacts, 1u);
+      ASSERT_TRUE(plane.p.f[0] == mesh.p.f[0]) << "step " << s << ", adhesion " << adhesion;
+      ASSERT_TRUE(plane.p.torque[0] == mesh.p.torque[0]) << "step " << s << ", rolling " << rolling;
+      ASSERT_TRUE(plane.surfaces[0]->step_force == mesh.surfaces[0]->step_force);
+      ASSERT_TRUE(plane.surfaces[0]->step_torque == mesh.surfaces[0]->step_torque);
+    }
+    EXPECT_GT(std::abs(mesh.p.f[0].x()), 0.0);                                               // friction acted
+    if (rolling > 0.0) {
+      EXPECT_GT(mesh.lists[0].history[3] * mesh.lists[0].history[3], 0.0);  // the rolling spring
+    }
   }
-  EXPECT_GT(std::abs(mesh.p.f[0].x()), 0.0);  // friction acted
 }
 
 // A sphere on a flat mesh of many small triangles, placed over vertices, edges and faces
