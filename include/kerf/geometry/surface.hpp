@@ -1,7 +1,8 @@
 #pragma once
 // Rigid surfaces particles touch: walls (infinite planes) and tools (the analytic blade
-// and triangle meshes, kerf/geometry/triangle_mesh.hpp). A surface is a shape with prescribed kinematics; the
-// force and torque the particles exert on it are accumulated for output.
+// and triangle meshes, kerf/geometry/triangle_mesh.hpp). A surface is a shape at rest
+// with prescribed kinematics (kinematics.hpp); the force and torque the particles exert
+// on it are accumulated for output.
 #include <array>
 #include <memory>
 #include <string>
