@@ -26,7 +26,8 @@ kerf_add_module(neighbor
   DEPENDS kerf_particles)
 
 kerf_add_module(geometry
-  SOURCES geometry/surface.cpp geometry/surface_contacts.cpp geometry/servo_wall.cpp
+  SOURCES geometry/surface.cpp geometry/surface_contacts.cpp geometry/servo_wall.cpp geometry/triangle_mesh.cpp
+          geometry/stl_io.cpp geometry/tool_generators.cpp
   DEPENDS kerf_contact)
 
 kerf_add_module(io

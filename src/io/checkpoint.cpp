@@ -413,6 +413,8 @@ void write_meta(const H5File& f, const CheckpointMeta& meta, int pair_stride, in
       write_attribute(f, ("bonds_initial_region_" + std::to_string(k)).c_str(), meta.region_bonds_initial[k]);
   }
   if (!meta.servo_state.empty()) write_attribute(f, "servo_state", meta.servo_state);
+  for (std::size_t k = 0; k < meta.surface_work.size(); ++k)
+    write_attribute(f, ("surface_work_" + std::to_string(k)).c_str(), meta.surface_work[k]);
 }
 
 CheckpointMeta read_meta(const H5File& f) {
@@ -446,6 +448,11 @@ CheckpointMeta read_meta(const H5File& f) {
   }
   if (H5Aexists(f.file.get(), "servo_state") > 0)
     meta.servo_state = read_double_array_attribute(f, "servo_state");
+  for (std::size_t k = 0;; ++k) {
+    const std::string name = "surface_work_" + std::to_string(k);
+    if (H5Aexists(f.file.get(), name.c_str()) <= 0) break;
+    meta.surface_work.push_back(read_attribute<double>(f, name.c_str()));
+  }
   return meta;
 }
 

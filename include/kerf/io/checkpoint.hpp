@@ -37,6 +37,8 @@ struct CheckpointMeta {
   /// Servo walls' state (pose, velocity, pose at the last list build, speed bias: 10 doubles each;
   /// attribute servo_state, absent without servo walls).
   std::vector<double> servo_state;
+  /// Work done by each surface so far [J] (series.csv <name>_work; absent: empty).
+  std::vector<double> surface_work;
 };
 
 /// This rank's block of a field on a structured grid of dims cells: cells lo .. lo + n - 1
