@@ -1,0 +1,26 @@
+# Every case under cases/ runs a smoke version on 2 ranks: a small bed (a short slice of
+# the case's region, settled briefly) and a few hundred steps, and must write finite
+# outputs with the columns its plot script reads. Physics is checked by the cases'
+# READMEs and the validation script, not here.
+set(CWORK ${CMAKE_BINARY_DIR}/tests/case_runs)
+function(kerf_case_smoke name deck columns)
+  set(extra "")
+  foreach(arg ${ARGN})
+    string(APPEND extra " '${arg}'")
+  endforeach()
+  add_test(NAME case_smoke_${name}
+    COMMAND bash -c "rm -rf '${CWORK}/${name}' && ${MPIEXEC_EXECUTABLE} --oversubscribe -np 2 $<TARGET_FILE:kerf> run \
+'${PROJECT_SOURCE_DIR}/cases/${deck}' --out '${CWORK}/${name}' -q${extra} && \
+${KERF_PY} '${CMAKE_CURRENT_SOURCE_DIR}/case_smoke_check.py' '${CWORK}/${name}' ${columns}")
+  set_tests_properties(case_smoke_${name} PROPERTIES LABELS "regression;mpi" PROCESSORS 2
+    ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+endfunction()
+
+set(SMOKE_SAND --set particles.generate.region_hi=[0.04,0.03,0.01] --set particles.generate.settle_time=0.005
+    --set time.duration=0 --set time.steps=300 --set output.series_interval=50)
+kerf_case_smoke(sand_blade_dry sand_blade_dry/case.yaml "blade_fx blade_fz blade_work" ${SMOKE_SAND})
+kerf_case_smoke(sand_blade_30m sand_blade_30m/case.yaml "blade_fx blade_water_fx pore_p_min" ${SMOKE_SAND})
+set(SMOKE_CLAY --set particles.generate.region_hi=[0.02,0.0118,0.004] --set particles.generate.settle_time=0.003
+    --set time.duration=0 --set time.steps=300 --set output.series_interval=50)
+kerf_case_smoke(clay_blade_dry clay_blade/case.yaml "blade_fx blade_fz" ${SMOKE_CLAY} --set fluid.mode=off)
+kerf_case_smoke(clay_blade_30m clay_blade/case.yaml "blade_fx blade_water_fx pore_p_min" ${SMOKE_CLAY})
