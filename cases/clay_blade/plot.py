@@ -9,26 +9,16 @@ means over the second half of the travel, the peaks, and the fastest grain of ea
 when the series has the max_speed column.
 """
 import argparse
-import csv
 import os
+import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def series(folder):
-    with open(os.path.join(folder, "series.csv")) as f:
-        return list(csv.DictReader(f))
-
-
-def smooth(xs, ys, width):
-    out = []
-    for x in xs:
-        sel = [y for xx, y in zip(xs, ys) if abs(xx - x) <= width / 2]
-        out.append(sum(sel) / len(sel))
-    return out
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "plot"))
+from cut_series import rows as series, smooth  # noqa: E402
 
 
 def main():

@@ -8,27 +8,21 @@ plots the horizontal force of each (100-step means, smoothed over 1 mm of travel
 prints the mean over the second half of the travel and the peak.
 """
 import argparse
-import csv
 import os
+import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "plot"))
+from cut_series import rows as series_rows, smooth  # noqa: E402
+
 
 def series(folder):
-    with open(os.path.join(folder, "series.csv")) as f:
-        rows = list(csv.DictReader(f))
+    rows = series_rows(folder)
     return [float(r["blade_dx"]) for r in rows], [-float(r["blade_fx"]) for r in rows], rows
-
-
-def smooth(xs, ys, width):
-    out = []
-    for x in xs:
-        sel = [y for xx, y in zip(xs, ys) if abs(xx - x) <= width / 2]
-        out.append(sum(sel) / len(sel))
-    return out
 
 
 def main():

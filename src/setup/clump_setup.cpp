@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "kerf/core/error.hpp"
+#include "kerf/core/hash.hpp"
 #include "kerf/particles/clump_motion.hpp"
 #include "kerf/particles/clump_shape.hpp"
 #include "kerf/setup/build_simulation.hpp"
@@ -14,19 +15,13 @@ namespace kerf {
 
 namespace {
 
-std::uint64_t splitmix(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
 double unit_from(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 
 /// Uniformly random rotation (Shoemake) from three deviates of (seed, gid).
 Quat random_rotation(std::uint64_t seed, std::int64_t gid) {
-  std::uint64_t s = splitmix(seed ^ splitmix(static_cast<std::uint64_t>(gid)));
-  const double u1 = unit_from(s = splitmix(s)), u2 = unit_from(s = splitmix(s)), u3 = unit_from(splitmix(s));
+  std::uint64_t s = splitmix64(seed ^ splitmix64(static_cast<std::uint64_t>(gid)));
+  const double u1 = unit_from(s = splitmix64(s)), u2 = unit_from(s = splitmix64(s)),
+               u3 = unit_from(splitmix64(s));
   const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1), tau = 2.0 * std::numbers::pi;
   return Quat(a * std::sin(tau * u2), a * std::cos(tau * u2), b * std::sin(tau * u3), b * std::cos(tau * u3))
       .normalized();

@@ -1,0 +1,19 @@
+"""Helpers the cases' plot scripts share: a run's series.csv rows and a running mean
+over a window of tool travel."""
+import csv
+import os
+
+
+def rows(folder):
+    """The rows of FOLDER/series.csv as dicts of strings."""
+    with open(os.path.join(folder, "series.csv")) as f:
+        return list(csv.DictReader(f))
+
+
+def smooth(xs, ys, width):
+    """Mean of ys over the points whose x lies within width/2 of each x."""
+    out = []
+    for x in xs:
+        sel = [y for xx, y in zip(xs, ys) if abs(xx - x) <= width / 2]
+        out.append(sum(sel) / len(sel))
+    return out
