@@ -104,7 +104,7 @@ PairListStats build_pair_list(const ParticleStore& p, const BinGrid& grid, doubl
             if (pos_of[j] <= k) continue;
             if (i_ghost && j >= n_owned) continue;
             if (p.gid[j] == p.gid[i]) continue;
-            if (clumps && p.body[i] >= 0 && p.body[j] == p.body[i]) continue;  // one rigid body
+            if (clumps && p.is_member(i) && p.body[j] == p.body[i]) continue;  // one rigid body
             const double reach = p.radius[i] + p.radius[j] + skin;
             if ((q[i] - q[j]).squaredNorm() < reach * reach) cand.emplace_back(pos_of[j], j);
           }

@@ -96,13 +96,8 @@ void collect_servo_contacts_with(const ParticleStore& p, const SurfaceSet& surfa
       const double d = surf.signed_distance(p.x[i], normal, point);
       const double r = p.radius[i];
       if (d >= r) continue;
-      ContactKinematics kin;
-      kin.n = normal;
-      kin.overlap = r - d;
-      kin.r_eff = r;
-      kin.m_eff = p.mass[i];
-      const double c = r - 0.5 * kin.overlap;
-      kin.v_rel = p.v[i] - (c * p.omega[i]).cross(normal) - surf.velocity_at(point);
+      double c = 0.0;
+      ContactKinematics kin = surface_kinematics(p, i, normal, r - d, surf.velocity_at(point), c);
       if constexpr (F.rolling) kin.omega_rel = p.omega[i];
       std::fill(scratch.begin(), scratch.end(), 0.0);
       const PairCoeffs& coeffs = table.surface(p.material[i], surf.material());

@@ -50,6 +50,22 @@ struct SurfaceForceStats {
   int worst_surface = -1;
 };
 
+/// Kinematics of owned particle i touching a surface along `normal` with `overlap`, the
+/// surface material there moving at v_surface; `lever` gets the particle's lever arm to
+/// the contact point. The rolling part (omega_rel) is the caller's. Shared by the wall,
+/// mesh and servo loops, so all three form the contact with the same operations.
+inline ContactKinematics surface_kinematics(const ParticleStore& p, std::uint32_t i, const Vec3& normal,
+                                            double overlap, const Vec3& v_surface, double& lever) {
+  ContactKinematics kin;
+  kin.n = normal;
+  kin.overlap = overlap;
+  kin.r_eff = p.radius[i];
+  kin.m_eff = p.mass[i];
+  lever = p.radius[i] - 0.5 * overlap;
+  kin.v_rel = p.v[i] - (lever * p.omega[i]).cross(normal) - v_surface;
+  return kin;
+}
+
 /// One particle-mesh contact through the contact law: forces and torques on both (the
 /// wall loop below writes the same out in place).
 template <class Law, ContactFeatures F>
@@ -58,13 +74,8 @@ inline void surface_contact(ParticleStore& p, std::uint32_t i, Surface& surf, co
                             const Vec3& point, double overlap, double dt, double* h, SurfaceForceStats& stats,
                             int s) {
   const double r = p.radius[i];
-  ContactKinematics kin;
-  kin.n = normal;
-  kin.overlap = overlap;
-  kin.r_eff = r;
-  kin.m_eff = p.mass[i];
-  const double c = r - 0.5 * kin.overlap;
-  kin.v_rel = p.v[i] - (c * p.omega[i]).cross(normal) - surf.velocity_at(point);
+  double c = 0.0;
+  ContactKinematics kin = surface_kinematics(p, i, normal, overlap, surf.velocity_at(point), c);
   // A rotating tool's spin is subtracted from the particle's for rolling resistance.
   if constexpr (F.rolling) kin.omega_rel = spin ? Vec3(p.omega[i] - omega) : p.omega[i];
   const ContactForce cf = Law::template compute<F>(coeffs, kin, dt, h);
@@ -176,13 +187,9 @@ SurfaceForceStats compute_surface_forces_with(ParticleStore& p, SurfaceSet& surf
         std::fill(h, h + list.stride, 0.0);
         continue;
       }
-      ContactKinematics kin;
-      kin.n = normal;
-      kin.overlap = r - d;
-      kin.r_eff = r;
-      kin.m_eff = p.mass[i];
-      const double c = r - 0.5 * kin.overlap;
-      kin.v_rel = p.v[i] - (c * p.omega[i]).cross(normal) - (spin ? surf.velocity_at(point) : velocity);
+      double c = 0.0;
+      ContactKinematics kin =
+          surface_kinematics(p, i, normal, r - d, spin ? surf.velocity_at(point) : velocity, c);
       if constexpr (F.rolling) kin.omega_rel = spin ? Vec3(p.omega[i] - omega) : p.omega[i];
       const ContactForce cf = Law::template compute<F>(table.surface(p.material[i], smat), kin, dt, h);
       const Vec3 force = cf.normal * normal + cf.tangential;
