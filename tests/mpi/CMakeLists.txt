@@ -160,7 +160,6 @@ foreach(np 1 2)
     COMMAND ${SUPPORT}/restart_check.sh ${np} ${WORK}/servo_np${np} ${WORK}/servo_restart_np${np} 300
             $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/servo_stack.yaml)
 endforeach()
-set_tests_properties(servo_restart_np2_on_np2 PROPERTIES FIXTURES_REQUIRED servo_np2)
 add_test(NAME servo_restart_np1_on_np2_state
   COMMAND bash -c "rm -rf '${WORK}/servo_restart_1to2' && cp -r '${WORK}/servo_np1' '${WORK}/servo_restart_1to2' \
 && ${MPIEXEC_EXECUTABLE} --oversubscribe -np 2 $<TARGET_FILE:kerf> run '${DECKS}/servo_stack.yaml' \
@@ -169,6 +168,8 @@ add_test(NAME servo_restart_np1_on_np2_state
 set_tests_properties(servo_stack_np2 servo_stack_np3 servo_restart_np1_on_np1 servo_restart_np2_on_np2
   servo_restart_np1_on_np2_state PROPERTIES LABELS mpi FIXTURES_REQUIRED servo PROCESSORS 2
   ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+# Set after the line above, which would replace it: the 2-rank restart needs the 2-rank run.
+set_tests_properties(servo_restart_np2_on_np2 PROPERTIES FIXTURES_REQUIRED "servo;servo_np2")
 # Mesh tools: a saw disc turning while it is fed (rotation plus haul) and a conical pick
 # through the gas_cut scene must give the same bits on 1 and 2 ranks (contacts on mesh
 # faces, edges and vertices, several slots per particle); a restart from step 1000 on 2
