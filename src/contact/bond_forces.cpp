@@ -88,6 +88,8 @@ std::vector<double> count_bonds(const ParticleStore& p, const PairList& list, st
 
 namespace {
 
+constexpr std::uint32_t kBondPrefetch = 16;
+
 /// Per-lane data of a bond batch that the law does not see: who the pair is and the
 /// geometry the increments are formed from.
 template <int W>
@@ -95,13 +97,17 @@ struct BondLanes {
   alignas(64) double dx[W], dy[W], dz[W], ri[W], rj[W], dvx[W], dvy[W], dvz[W];
   alignas(64) double wix[W], wiy[W], wiz[W], wjx[W], wjy[W], wjz[W];
   alignas(64) double lambda[W], modulus[W], shear_fraction[W], ci[W], cj[W], gap[W];
+  // What the bond adds: the force on i (-force on j) and the torques on i and on j.
+  alignas(64) double fx[W], fy[W], fz[W], tix[W], tiy[W], tiz[W], tjx[W], tjy[W], tjz[W];
   std::uint32_t i[W], j[W], e[W];
   int set[W];
 };
 
 /// Normal, lever arms, increments and bond parameters of lanes 0..n-1 (vectorised).
+/// Out of line with __restrict: GCC 12 cannot vectorise the lane loops of the two
+/// batches otherwise (too many arrays to check for overlap at run time).
 template <int W>
-void bond_kinematics(BondLanes<W>& q, BondBatch<W>& b, double dt) {
+[[gnu::noinline]] void bond_kinematics(BondLanes<W>& __restrict q, BondBatch<W>& __restrict b, double dt) {
   for (int l = 0; l < b.n; ++l) {
     const double dist = std::sqrt(q.dx[l] * q.dx[l] + q.dy[l] * q.dy[l] + q.dz[l] * q.dz[l]);
     const double inv = 1.0 / dist;
@@ -131,6 +137,29 @@ void bond_kinematics(BondLanes<W>& q, BondBatch<W>& b, double dt) {
   }
 }
 
+/// Force and torques of lanes 0..n-1 from the law's result (vectorised; a failed lane's
+/// values are formed but not used). F_n > 0 is tension: it pulls i towards j. Out of
+/// line with __restrict, as bond_kinematics.
+template <int W>
+[[gnu::noinline]] void bond_loads(BondLanes<W>& __restrict q, const BondBatch<W>& __restrict b) {
+  for (int l = 0; l < b.n; ++l) {
+    const double nx = b.nx[l], ny = b.ny[l], nz = b.nz[l];
+    const double sx = b.fsx[l], sy = b.fsy[l], sz = b.fsz[l];
+    q.fx[l] = -b.fn[l] * nx + sx;
+    q.fy[l] = -b.fn[l] * ny + sy;
+    q.fz[l] = -b.fn[l] * nz + sz;
+    // (-n) x F_s, the torque per lever arm; then the twisting and bending moments.
+    const double qx = -(ny * sz - nz * sy), qy = -(nz * sx - nx * sz), qz = -(nx * sy - ny * sx);
+    const double mx = b.mt[l] * nx + b.mbx[l], my = b.mt[l] * ny + b.mby[l], mz = b.mt[l] * nz + b.mbz[l];
+    q.tix[l] = q.ci[l] * qx + mx;
+    q.tiy[l] = q.ci[l] * qy + my;
+    q.tiz[l] = q.ci[l] * qz + mz;
+    q.tjx[l] = q.cj[l] * qx - mx;
+    q.tjy[l] = q.cj[l] * qy - my;
+    q.tjz[l] = q.cj[l] * qz - mz;
+  }
+}
+
 }  // namespace
 
 BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel& model, const Box& box,
@@ -145,23 +174,33 @@ BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel
   BondLanes<W> q;
   b.n = 0;
 
+  Vec3* const f = p.f.data();
+  Vec3* const t = p.torque.data();
+  // The row particle whose bond loads are being summed (added when its row ends, as in
+  // the contact loop): each particle still sums them in partner-gid order.
+  std::uint32_t row_i = 0;
+  bool row_open = false;
+  Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+
   auto flush = [&]() {
     bond_kinematics(q, b, dt);
     parallel_bond_lanes(b);
+    bool any_fail = false;
     for (int l = 0; l < b.n; ++l) {
-      const std::uint32_t i = q.i[l], j = q.j[l];
-      double* h = list.bond(q.e[l]);
-      const bool own_i = i < n_owned, own_j = j < n_owned;
-      const Vec3 n(b.nx[l], b.ny[l], b.nz[l]);
-      int fail = b.fail[l];
-      if (fail == 0 && q.gap[l] > max_gap) fail = 1;  // the list would lose it
-      if (fail != 0) {
-        if (own_i) {
+      if (b.fail[l] == 0 && q.gap[l] > max_gap) b.fail[l] = 1;  // the list would lose it
+      any_fail |= b.fail[l] != 0;
+    }
+    if (any_fail) {
+      for (int l = 0; l < b.n; ++l) {
+        if (b.fail[l] == 0) continue;
+        const std::uint32_t i = q.i[l], j = q.j[l];
+        double* h = list.bond(q.e[l]);
+        if (i < n_owned) {
           CrackEvent ev;
           ev.step = step;
           ev.time = time;
-          ev.x = p.x[i] - q.ci[l] * n;
-          ev.mode = fail == 1 ? BondFailure::Tension : BondFailure::Shear;
+          ev.x = p.x[i] - q.ci[l] * Vec3(b.nx[l], b.ny[l], b.nz[l]);
+          ev.mode = b.fail[l] == 1 ? BondFailure::Tension : BondFailure::Shear;
           ev.a = p.gid[i];
           ev.b = p.gid[j];
           ev.set = q.set[l];
@@ -173,8 +212,12 @@ BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel
           h[BondSlot::kState] = BondSlot::kJointMark;  // the crack is the joint: keep its friction
           h[BondSlot::kSet] = static_cast<double>(q.set[l]);
         }
-        continue;
       }
+    }
+    bond_loads(q, b);
+    for (int l = 0; l < b.n; ++l) {
+      if (b.fail[l] != 0) continue;
+      double* h = list.bond(q.e[l]);
       h[BondSlot::kNormal] = b.onx[l];
       h[BondSlot::kNormal + 1] = b.ony[l];
       h[BondSlot::kNormal + 2] = b.onz[l];
@@ -186,21 +229,39 @@ BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel
       h[BondSlot::kBend] = b.mbx[l];
       h[BondSlot::kBend + 1] = b.mby[l];
       h[BondSlot::kBend + 2] = b.mbz[l];
-      counts.bonds += (own_i && own_j) ? 1.0 : 0.5;
-      // F_n > 0 is tension: it pulls a towards b.
-      const Vec3 fs(b.fsx[l], b.fsy[l], b.fsz[l]);
-      const Vec3 force = -b.fn[l] * n + fs;
-      const Vec3 moment = b.mt[l] * n + Vec3(b.mbx[l], b.mby[l], b.mbz[l]);
-      const Vec3 qt = (-n).cross(fs);
-      p.f[i] += force;
-      p.f[j] -= force;
-      p.torque[i] += q.ci[l] * qt + moment;
-      p.torque[j] += q.cj[l] * qt - moment;
+    }
+    for (int l = 0; l < b.n; ++l) {
+      if (b.fail[l] != 0) continue;
+      const std::uint32_t i = q.i[l], j = q.j[l];
+      if (!row_open || i != row_i) {
+        if (row_open) {
+          f[row_i] += fi;
+          t[row_i] += ti;
+        }
+        row_i = i;
+        row_open = true;
+        fi.setZero();
+        ti.setZero();
+      }
+      const Vec3 force(q.fx[l], q.fy[l], q.fz[l]);
+      fi += force;
+      ti += Vec3(q.tix[l], q.tiy[l], q.tiz[l]);
+      f[j] -= force;
+      t[j] += Vec3(q.tjx[l], q.tjy[l], q.tjz[l]);
+      counts.bonds += (i < n_owned && j < n_owned) ? 1.0 : 0.5;
     }
     b.n = 0;
   };
 
-  for (std::uint32_t k = 0; k < list.n_bonds(); ++k) {
+  const std::size_t n_bonds = list.n_bonds();
+  for (std::uint32_t k = 0; k < n_bonds; ++k) {
+    // The partners come in gid order, not memory order: fetch them a batch ahead.
+    if (k + kBondPrefetch < n_bonds) {
+      const std::uint32_t ahead = list.partner[list.bond_entry[k + kBondPrefetch]];
+      __builtin_prefetch(&p.x[ahead]);
+      __builtin_prefetch(&p.v[ahead]);
+      __builtin_prefetch(&p.omega[ahead]);
+    }
     const double* h = list.bond(k);
     if (h[BondSlot::kState] != BondSlot::kIntact) continue;  // broken (since the list was built)
     const std::uint32_t i = list.bond_row[k], j = list.partner[list.bond_entry[k]];
@@ -248,6 +309,10 @@ BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel
     if (b.n == W) flush();
   }
   if (b.n > 0) flush();
+  if (row_open) {
+    f[row_i] += fi;
+    t[row_i] += ti;
+  }
   return counts;
 }
 

@@ -15,7 +15,8 @@ namespace kerf {
 /// rolling caps use the law's |F_n| without them: cohesion pulls the grains together but
 /// adds no shear strength of its own.
 template <ContactFeatures F, int W>
-inline void apply_contact_features(ContactBatch<W>& b, int l, double fn, double k_n, double dt) {
+[[gnu::always_inline]] inline void apply_contact_features(ContactBatch<W>& b, int l, double fn, double k_n,
+                                                          double dt) {
   if constexpr (F.cohesion)
     b.fn[l] = fn - b.cohesion_pi[l] * (b.r_eff[l] * b.overlap[l]) - b.pull_off_2pi[l] * b.r_eff[l];
   else

@@ -33,7 +33,7 @@ struct HertzMindlin {
   /// the optional parts F (contact_features.hpp).
   template <ContactFeatures F = ContactFeatures{}, int W>
   static void compute_batch(ContactBatch<W>& b, double dt) {
-    for (int l = 0; l < b.n; ++l) {
+    for (int l = 0, n = b.n; l < n; ++l) {
       const double overlap = b.overlap[l];
       const double a = std::sqrt(b.r_eff[l] * overlap);
       const double s_n = 2.0 * b.e_star[l] * a;

@@ -32,7 +32,7 @@ struct LinearSpring {
   /// the optional parts F (contact_features.hpp).
   template <ContactFeatures F = ContactFeatures{}, int W>
   static void compute_batch(ContactBatch<W>& b, double dt) {
-    for (int l = 0; l < b.n; ++l) {
+    for (int l = 0, n = b.n; l < n; ++l) {
       const double two_zeta_sqrt_m = 2.0 * b.zeta[l] * std::sqrt(b.m_eff[l]);
       const double nx = b.nx[l], ny = b.ny[l], nz = b.nz[l];
       const double v_n = b.vx[l] * nx + b.vy[l] * ny + b.vz[l] * nz;

@@ -16,7 +16,8 @@ namespace kerf {
 ///   (drops the twist part and turns the old torque with the contact),
 ///   |M| <= mu_r R* |F_n| (reset to the cap while rolling on).
 template <int W>
-inline void rolling_resistance_lane(ContactBatch<W>& b, int l, double k_n, double fn_abs, double dt) {
+[[gnu::always_inline]] inline void rolling_resistance_lane(ContactBatch<W>& b, int l, double k_n,
+                                                           double fn_abs, double dt) {
   const double nx = b.nx[l], ny = b.ny[l], nz = b.nz[l];
   const double r = b.r_eff[l];
   const double k_r = b.rolling_stiffness[l] * k_n * (r * r);

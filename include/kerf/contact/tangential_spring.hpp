@@ -13,10 +13,12 @@ namespace kerf {
 /// Lane l of a batch: updates the history (hx, hy, hz) and writes the tangential force
 /// (tx, ty, tz). v_t is the tangential relative velocity, k_t the spring stiffness,
 /// gamma_t the damping coefficient, cap the Coulomb limit mu |F_n|. Branch-free so that
-/// the lane loop vectorises: both outcomes are formed and one is selected.
+/// the lane loop vectorises: both outcomes are formed and one is selected. Always
+/// inlined: a call left in the laws' lane loops stops their vectorisation.
 template <int W>
-inline void tangential_spring_lane(ContactBatch<W>& b, int l, double vtx, double vty, double vtz, double k_t,
-                                   double gamma_t, double cap, double dt) {
+[[gnu::always_inline]] inline void tangential_spring_lane(ContactBatch<W>& b, int l, double vtx, double vty,
+                                                          double vtz, double k_t, double gamma_t, double cap,
+                                                          double dt) {
   const double nx = b.nx[l], ny = b.ny[l], nz = b.nz[l];
   double sx = b.hx[l] + vtx * dt, sy = b.hy[l] + vty * dt, sz = b.hz[l] + vtz * dt;
   const double sn = sx * nx + sy * ny + sz * nz;
