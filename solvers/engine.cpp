@@ -345,21 +345,24 @@ void Engine::compute_forces(bool advance) {
     ScopedPhase ph(timers_, Phase::Force);
     std::fill(p.f.begin(), p.f.end(), Vec3::Zero());
     std::fill(p.torque.begin(), p.torque.end(), Vec3::Zero());
+    BondRun& b = s.bonds;
+    BondStep bonds;
+    if (b.model.enabled) {
+      bonds.model = &b.model;
+      // Outside a step (start, after changing particles) nothing has moved: the bonds'
+      // loads are applied as they stand, with no increment.
+      bonds.dt = advance ? s.dt() : 0.0;
+      bonds.max_gap = kBondMaxGapPerSkin * s.skin;
+      bonds.step = s.step + (advance ? 1 : 0);
+      bonds.time = s.time;
+      bonds.events = &b.events;
+    }
     dispatch_contact_model(s.model, [&](auto law) {
       using Law = decltype(law);
       pair_stats_ = compute_pair_forces<Law>(p, s.pair_list, s.pairs, s.box, s.dt(), s.contact_history,
-                                             s.bonds.set_friction);
+                                             b.set_friction, b.model.enabled ? &bonds : nullptr);
     });
-  }
-  if (s.bonds.model.enabled) {
-    ScopedPhase ph(timers_, Phase::Bonds);
-    // Outside a step (start, after changing particles) nothing has moved: the bonds'
-    // loads are applied as they stand, with no increment.
-    BondRun& b = s.bonds;
-    const BondCounts c =
-        compute_bond_forces(p, s.pair_list, b.model, s.box, advance ? s.dt() : 0.0,
-                            kBondMaxGapPerSkin * s.skin, s.step + (advance ? 1 : 0), s.time, b.events);
-    b.local_bonds = c.bonds;
+    if (b.model.enabled) b.local_bonds = bonds.counts.bonds;
   }
   {
     ScopedPhase ph(timers_, Phase::Walls);

@@ -4,7 +4,9 @@
 # in kerf (parallel bonds, scripts/bench/decks/bonded.yaml) on 1 and 2 ranks and, when the
 # Debian package yade is installed, in Yade (CohFrictMat, ../shared/bench/peers/
 # yade_bonded.py, 1 thread) in the same invocation. Prints particle-steps/s, bonds, the
-# share of the bond pass and the kerf/Yade ratio per core.
+# share of the pair pass (contacts and bonds, one pass) and the kerf/Yade ratio per core:
+# of the medians, and the median of the repeats' own ratios (each repeat runs kerf and
+# Yade back to back, so a shared machine's slow spells cancel in its ratio).
 #
 # usage: scripts/bench/bonded.sh [--ranks "1 2"] [--repeats N] [--out DIR]
 #        environment: KERF_SHARED (default: ../shared beside the repository)
@@ -24,7 +26,7 @@ bed="$shared/bench/bed_50k.csv"
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 results="$out/results.csv"
-echo "code,ranks,repeat,particles,bonds,timed_steps,particle_steps_per_s,bond_share" > "$results"
+echo "code,ranks,repeat,particles,bonds,timed_steps,particle_steps_per_s,pair_pass_share" > "$results"
 # The platen starts on the highest particle, as in the Yade deck.
 zmax=$("$KERF_PYTHON" -c "
 import csv, sys
@@ -41,7 +43,7 @@ d = sys.argv[1]
 j = json.load(open(d + "/run.json"))
 rows = list(csv.DictReader(open(d + "/series.csv")))
 t = j["timings_rank0"]
-share = t["bonds"] / sum(t.values())
+share = t["force"] / sum(t.values())
 steps = j["run"]["final_step"] - 50
 print(f"kerf,{sys.argv[2]},{sys.argv[3]},{j['run']['particles']},{rows[1]['bonds']},{steps},"
       f"{j['run']['particle_steps_per_second']:.4g},{share:.3f}")
@@ -71,17 +73,26 @@ def med(code, ranks):
     return statistics.median(v) if v else None
 yade = med("yade", "1")
 print("\nbonded scene: 50k bonded spheres under a platen, 300 timed steps (median of repeats)")
-print(f"{'code':6} {'ranks':>5} {'bonds':>8} {'particle-steps/s':>17} {'per core':>10} {'vs Yade/core':>13}")
+print(f"{'code':6} {'ranks':>5} {'bonds':>8} {'particle-steps/s':>17} {'per core':>10} {'vs Yade/core':>13}"
+      f" {'paired':>7}")
+def paired(ranks):
+    """Median over repeats of kerf's per-core rate over Yade's in the same repeat."""
+    y = {r["repeat"]: float(r["particle_steps_per_s"]) for r in rows if r["code"] == "yade"}
+    v = [float(r["particle_steps_per_s"]) / int(ranks) / y[r["repeat"]] for r in rows
+         if r["code"] == "kerf" and r["ranks"] == ranks and r["repeat"] in y]
+    return f"{statistics.median(v):7.2f}" if v else f"{'-':>7}"
 for code in ("kerf", "yade"):
     for ranks in sorted({r["ranks"] for r in rows if r["code"] == code}):
         pss = med(code, ranks)
         bonds = [r["bonds"] for r in rows if r["code"] == code and r["ranks"] == ranks][0]
         per_core = pss / int(ranks)
         ratio = f"{per_core / yade:13.2f}" if yade else f"{'-':>13}"
-        print(f"{code:6} {ranks:>5} {bonds:>8} {pss:17.4g} {per_core:10.4g} {ratio}")
+        pair = paired(ranks) if code == "kerf" else f"{'-':>7}"
+        print(f"{code:6} {ranks:>5} {bonds:>8} {pss:17.4g} {per_core:10.4g} {ratio} {pair}")
 if not yade:
     print("yade: not installed (Debian package yade) or failed: no peer figure this run")
 kerf1 = [r for r in rows if r["code"] == "kerf" and r["ranks"] == "1"]
 if kerf1:
-    print(f"kerf bond pass share of the step (1 rank): {100 * float(kerf1[-1]['bond_share']):.0f}%")
+    print(f"kerf pair pass (contacts and bonds) share of the step (1 rank): "
+          f"{100 * float(kerf1[-1]['pair_pass_share']):.0f}%")
 PY

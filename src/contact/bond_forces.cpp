@@ -88,48 +88,35 @@ std::vector<double> count_bonds(const ParticleStore& p, const PairList& list, st
 
 namespace {
 
-constexpr std::uint32_t kBondPrefetch = 16;
-
-/// Per-lane data of a bond batch that the law does not see: who the pair is and the
-/// geometry the increments are formed from.
-template <int W>
-struct BondLanes {
-  alignas(64) double dx[W], dy[W], dz[W], ri[W], rj[W], dvx[W], dvy[W], dvz[W];
-  alignas(64) double wix[W], wiy[W], wiz[W], wjx[W], wjy[W], wjz[W];
-  alignas(64) double lambda[W], modulus[W], shear_fraction[W], ci[W], cj[W], gap[W];
-  // What the bond adds: the force on i (-force on j) and the torques on i and on j.
-  alignas(64) double fx[W], fy[W], fz[W], tix[W], tiy[W], tiz[W], tjx[W], tjy[W], tjz[W];
-  std::uint32_t i[W], j[W], e[W];
-  int set[W];
-};
-
 /// Normal, lever arms, increments and bond parameters of lanes 0..n-1 (vectorised).
-/// Out of line with __restrict: GCC 12 cannot vectorise the lane loops of the two
-/// batches otherwise (too many arrays to check for overlap at run time).
+/// Out of line with __restrict: GCC 12 cannot vectorise the lane loop otherwise (too
+/// many arrays to check for overlap at run time).
 template <int W>
-[[gnu::noinline]] void bond_kinematics(BondLanes<W>& __restrict q, BondBatch<W>& __restrict b, double dt) {
-  for (int l = 0; l < b.n; ++l) {
-    const double dist = std::sqrt(q.dx[l] * q.dx[l] + q.dy[l] * q.dy[l] + q.dz[l] * q.dz[l]);
+[[gnu::noinline]] void bond_kinematics(const PairLanes<W>& __restrict g, BondLanes<W>& __restrict q, int n,
+                                       double dt) {
+  BondBatch<W>& b = q.law;
+  for (int l = 0; l < n; ++l) {
+    const double dist = std::sqrt(g.dx[l] * g.dx[l] + g.dy[l] * g.dy[l] + g.dz[l] * g.dz[l]);
     const double inv = 1.0 / dist;
-    const double nx = q.dx[l] * inv, ny = q.dy[l] * inv, nz = q.dz[l] * inv;
-    const double gap = dist - q.ri[l] - q.rj[l];
+    const double nx = g.dx[l] * inv, ny = g.dy[l] * inv, nz = g.dz[l] * inv;
+    const double gap = dist - g.ri[l] - g.rj[l];
     // Lever arms to the bond centre, halfway across the gap (or the overlap).
-    const double ci = q.ri[l] + 0.5 * gap, cj = q.rj[l] + 0.5 * gap;
-    const double sx = ci * q.wix[l] + cj * q.wjx[l], sy = ci * q.wiy[l] + cj * q.wjy[l],
-                 sz = ci * q.wiz[l] + cj * q.wjz[l];
+    const double ci = g.ri[l] + 0.5 * gap, cj = g.rj[l] + 0.5 * gap;
+    const double sx = ci * g.wix[l] + cj * g.wjx[l], sy = ci * g.wiy[l] + cj * g.wjy[l],
+                 sz = ci * g.wiz[l] + cj * g.wjz[l];
     // v_rel = v_i - v_j - (ci w_i + cj w_j) x n; the half-step velocities times dt are the
     // displacement of the step.
-    b.dux[l] = (q.dvx[l] - (sy * nz - sz * ny)) * dt;
-    b.duy[l] = (q.dvy[l] - (sz * nx - sx * nz)) * dt;
-    b.duz[l] = (q.dvz[l] - (sx * ny - sy * nx)) * dt;
-    b.dtx[l] = (q.wix[l] - q.wjx[l]) * dt;
-    b.dty[l] = (q.wiy[l] - q.wjy[l]) * dt;
-    b.dtz[l] = (q.wiz[l] - q.wjz[l]) * dt;
+    b.dux[l] = (g.dvx[l] - (sy * nz - sz * ny)) * dt;
+    b.duy[l] = (g.dvy[l] - (sz * nx - sx * nz)) * dt;
+    b.duz[l] = (g.dvz[l] - (sx * ny - sy * nx)) * dt;
+    b.dtx[l] = (g.wix[l] - g.wjx[l]) * dt;
+    b.dty[l] = (g.wiy[l] - g.wjy[l]) * dt;
+    b.dtz[l] = (g.wiz[l] - g.wjz[l]) * dt;
     b.nx[l] = nx;
     b.ny[l] = ny;
     b.nz[l] = nz;
-    b.radius[l] = q.lambda[l] * std::min(q.ri[l], q.rj[l]);
-    b.kn[l] = q.modulus[l] / (q.ri[l] + q.rj[l]);
+    b.radius[l] = q.lambda[l] * std::min(g.ri[l], g.rj[l]);
+    b.kn[l] = q.modulus[l] / (g.ri[l] + g.rj[l]);
     b.ks[l] = b.kn[l] * q.shear_fraction[l];
     q.ci[l] = ci;
     q.cj[l] = cj;
@@ -137,12 +124,13 @@ template <int W>
   }
 }
 
-/// Force and torques of lanes 0..n-1 from the law's result (vectorised; a failed lane's
-/// values are formed but not used). F_n > 0 is tension: it pulls i towards j. Out of
-/// line with __restrict, as bond_kinematics.
+/// Force and torques of lanes 0..n-1 from the law's result (vectorised; lanes without a
+/// bond form values that are not used). F_n > 0 is tension: it pulls i towards j. Out
+/// of line with __restrict, as bond_kinematics.
 template <int W>
-[[gnu::noinline]] void bond_loads(BondLanes<W>& __restrict q, const BondBatch<W>& __restrict b) {
-  for (int l = 0; l < b.n; ++l) {
+[[gnu::noinline]] void bond_loads(BondLanes<W>& __restrict q, int n) {
+  const BondBatch<W>& b = q.law;
+  for (int l = 0; l < n; ++l) {
     const double nx = b.nx[l], ny = b.ny[l], nz = b.nz[l];
     const double sx = b.fsx[l], sy = b.fsy[l], sz = b.fsz[l];
     q.fx[l] = -b.fn[l] * nx + sx;
@@ -162,158 +150,61 @@ template <int W>
 
 }  // namespace
 
-BondCounts compute_bond_forces(ParticleStore& p, PairList& list, const BondModel& model, const Box& box,
-                               double dt, double max_gap, std::int64_t step, double time,
-                               std::vector<CrackEvent>& events) {
-  constexpr int W = kBondLanes;
-  const Vec3 box_length = box.length();
-  const bool periodic = box.any_periodic();
+void step_bond_lanes(const PairLanes<kBondLanes>& g, BondLanes<kBondLanes>& q, int n, const ParticleStore& p,
+                     PairList& list, BondStep& s) {
+  BondBatch<kBondLanes>& b = q.law;
   const auto n_owned = static_cast<std::uint32_t>(p.n_owned());
-  BondCounts counts;
-  BondBatch<W> b;
-  BondLanes<W> q;
-  b.n = 0;
-
-  Vec3* const f = p.f.data();
-  Vec3* const t = p.torque.data();
-  // The row particle whose bond loads are being summed (added when its row ends, as in
-  // the contact loop): each particle still sums them in partner-gid order.
-  std::uint32_t row_i = 0;
-  bool row_open = false;
-  Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
-
-  auto flush = [&]() {
-    bond_kinematics(q, b, dt);
-    parallel_bond_lanes(b);
-    bool any_fail = false;
-    for (int l = 0; l < b.n; ++l) {
-      if (b.fail[l] == 0 && q.gap[l] > max_gap) b.fail[l] = 1;  // the list would lose it
-      any_fail |= b.fail[l] != 0;
-    }
-    if (any_fail) {
-      for (int l = 0; l < b.n; ++l) {
-        if (b.fail[l] == 0) continue;
-        const std::uint32_t i = q.i[l], j = q.j[l];
-        double* h = list.bond(q.e[l]);
-        if (i < n_owned) {
-          CrackEvent ev;
-          ev.step = step;
-          ev.time = time;
-          ev.x = p.x[i] - q.ci[l] * Vec3(b.nx[l], b.ny[l], b.nz[l]);
-          ev.mode = b.fail[l] == 1 ? BondFailure::Tension : BondFailure::Shear;
-          ev.a = p.gid[i];
-          ev.b = p.gid[j];
-          ev.set = q.set[l];
-          events.push_back(ev);
-          ++counts.broken;
-        }
-        std::fill(h, h + BondSlot::kSize, 0.0);
-        if (q.set[l] > 0 && model.joints[static_cast<std::size_t>(q.set[l] - 1)].friction >= 0.0) {
-          h[BondSlot::kState] = BondSlot::kJointMark;  // the crack is the joint: keep its friction
-          h[BondSlot::kSet] = static_cast<double>(q.set[l]);
-        }
+  b.n = n;
+  bond_kinematics(g, q, n, s.dt);
+  parallel_bond_lanes(b);
+  bool any_fail = false;
+  for (int l = 0; l < n; ++l) {
+    if (!q.on[l]) continue;
+    if (b.fail[l] == 0 && q.gap[l] > s.max_gap) b.fail[l] = 1;  // the list would lose it
+    any_fail |= b.fail[l] != 0;
+  }
+  if (any_fail) {
+    for (int l = 0; l < n; ++l) {
+      if (!q.on[l] || b.fail[l] == 0) continue;
+      q.on[l] = false;
+      const std::uint32_t i = g.i[l], j = g.j[l];
+      double* h = list.bond(q.slot[l]);
+      if (i < n_owned) {
+        CrackEvent ev;
+        ev.step = s.step;
+        ev.time = s.time;
+        ev.x = p.x[i] - q.ci[l] * Vec3(b.nx[l], b.ny[l], b.nz[l]);
+        ev.mode = b.fail[l] == 1 ? BondFailure::Tension : BondFailure::Shear;
+        ev.a = p.gid[i];
+        ev.b = p.gid[j];
+        ev.set = q.set[l];
+        s.events->push_back(ev);
+        ++s.counts.broken;
+      }
+      std::fill(h, h + BondSlot::kSize, 0.0);
+      if (q.set[l] > 0 && s.model->joints[static_cast<std::size_t>(q.set[l] - 1)].friction >= 0.0) {
+        h[BondSlot::kState] = BondSlot::kJointMark;  // the crack is the joint: keep its friction
+        h[BondSlot::kSet] = static_cast<double>(q.set[l]);
       }
     }
-    bond_loads(q, b);
-    for (int l = 0; l < b.n; ++l) {
-      if (b.fail[l] != 0) continue;
-      double* h = list.bond(q.e[l]);
-      h[BondSlot::kNormal] = b.onx[l];
-      h[BondSlot::kNormal + 1] = b.ony[l];
-      h[BondSlot::kNormal + 2] = b.onz[l];
-      h[BondSlot::kNormalForce] = b.fn[l];
-      h[BondSlot::kShearForce] = b.fsx[l];
-      h[BondSlot::kShearForce + 1] = b.fsy[l];
-      h[BondSlot::kShearForce + 2] = b.fsz[l];
-      h[BondSlot::kTwist] = b.mt[l];
-      h[BondSlot::kBend] = b.mbx[l];
-      h[BondSlot::kBend + 1] = b.mby[l];
-      h[BondSlot::kBend + 2] = b.mbz[l];
-    }
-    for (int l = 0; l < b.n; ++l) {
-      if (b.fail[l] != 0) continue;
-      const std::uint32_t i = q.i[l], j = q.j[l];
-      if (!row_open || i != row_i) {
-        if (row_open) {
-          f[row_i] += fi;
-          t[row_i] += ti;
-        }
-        row_i = i;
-        row_open = true;
-        fi.setZero();
-        ti.setZero();
-      }
-      const Vec3 force(q.fx[l], q.fy[l], q.fz[l]);
-      fi += force;
-      ti += Vec3(q.tix[l], q.tiy[l], q.tiz[l]);
-      f[j] -= force;
-      t[j] += Vec3(q.tjx[l], q.tjy[l], q.tjz[l]);
-      counts.bonds += (i < n_owned && j < n_owned) ? 1.0 : 0.5;
-    }
-    b.n = 0;
-  };
-
-  const std::size_t n_bonds = list.n_bonds();
-  for (std::uint32_t k = 0; k < n_bonds; ++k) {
-    // The partners come in gid order, not memory order: fetch them a batch ahead.
-    if (k + kBondPrefetch < n_bonds) {
-      const std::uint32_t ahead = list.partner[list.bond_entry[k + kBondPrefetch]];
-      __builtin_prefetch(&p.x[ahead]);
-      __builtin_prefetch(&p.v[ahead]);
-      __builtin_prefetch(&p.omega[ahead]);
-    }
-    const double* h = list.bond(k);
-    if (h[BondSlot::kState] != BondSlot::kIntact) continue;  // broken (since the list was built)
-    const std::uint32_t i = list.bond_row[k], j = list.partner[list.bond_entry[k]];
-    const int l = b.n++;
-    const Vec3 d = pair_separation(p, i, j, box_length, periodic);
-    q.dx[l] = d.x();
-    q.dy[l] = d.y();
-    q.dz[l] = d.z();
-    q.ri[l] = p.radius[i];
-    q.rj[l] = p.radius[j];
-    const Vec3 dv = p.v[i] - p.v[j];
-    q.dvx[l] = dv.x();
-    q.dvy[l] = dv.y();
-    q.dvz[l] = dv.z();
-    q.wix[l] = p.omega[i].x();
-    q.wiy[l] = p.omega[i].y();
-    q.wiz[l] = p.omega[i].z();
-    q.wjx[l] = p.omega[j].x();
-    q.wjy[l] = p.omega[j].y();
-    q.wjz[l] = p.omega[j].z();
-    const auto set = static_cast<std::size_t>(h[BondSlot::kSet]);
-    const BondSetConstants& c = model.constants[set];
-    q.lambda[l] = c.lambda;
-    q.modulus[l] = c.modulus;
-    q.shear_fraction[l] = c.shear_fraction;
-    b.moments[l] = c.moments;
-    b.tan_phi[l] = c.tan_phi;
-    q.i[l] = i;
-    q.j[l] = j;
-    q.e[l] = k;
-    q.set[l] = static_cast<int>(set);
-    b.sigma_c[l] = h[BondSlot::kTensile];
-    b.tau_c[l] = h[BondSlot::kShear];
-    b.onx[l] = h[BondSlot::kNormal];
-    b.ony[l] = h[BondSlot::kNormal + 1];
-    b.onz[l] = h[BondSlot::kNormal + 2];
-    b.fn[l] = h[BondSlot::kNormalForce];
-    b.fsx[l] = h[BondSlot::kShearForce];
-    b.fsy[l] = h[BondSlot::kShearForce + 1];
-    b.fsz[l] = h[BondSlot::kShearForce + 2];
-    b.mt[l] = h[BondSlot::kTwist];
-    b.mbx[l] = h[BondSlot::kBend];
-    b.mby[l] = h[BondSlot::kBend + 1];
-    b.mbz[l] = h[BondSlot::kBend + 2];
-    if (b.n == W) flush();
   }
-  if (b.n > 0) flush();
-  if (row_open) {
-    f[row_i] += fi;
-    t[row_i] += ti;
+  bond_loads(q, n);
+  for (int l = 0; l < n; ++l) {
+    if (!q.on[l]) continue;
+    double* h = list.bond(q.slot[l]);
+    h[BondSlot::kNormal] = b.onx[l];
+    h[BondSlot::kNormal + 1] = b.ony[l];
+    h[BondSlot::kNormal + 2] = b.onz[l];
+    h[BondSlot::kNormalForce] = b.fn[l];
+    h[BondSlot::kShearForce] = b.fsx[l];
+    h[BondSlot::kShearForce + 1] = b.fsy[l];
+    h[BondSlot::kShearForce + 2] = b.fsz[l];
+    h[BondSlot::kTwist] = b.mt[l];
+    h[BondSlot::kBend] = b.mbx[l];
+    h[BondSlot::kBend + 1] = b.mby[l];
+    h[BondSlot::kBend + 2] = b.mbz[l];
+    s.counts.bonds += (g.i[l] < n_owned && g.j[l] < n_owned) ? 1.0 : 0.5;
   }
-  return counts;
 }
 
 void count_particle_bonds(ParticleStore& p, const PairList& list) {

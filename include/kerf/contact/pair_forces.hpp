@@ -9,10 +9,12 @@
 #include <cmath>
 #include <span>
 
+#include "kerf/contact/bond_forces.hpp"
 #include "kerf/contact/bond_model.hpp"
 #include "kerf/contact/contact_batch.hpp"
 #include "kerf/contact/contact_kinematics.hpp"
 #include "kerf/contact/pair_coeffs.hpp"
+#include "kerf/contact/pair_lanes.hpp"
 #include "kerf/core/box.hpp"
 #include "kerf/particles/history_records.hpp"
 #include "kerf/particles/pair_list.hpp"
@@ -29,16 +31,6 @@ struct PairForceStats {
 };
 
 namespace detail {
-
-/// Per-lane data of a pair batch that the law does not see: who the pair is and the
-/// geometry from which the kinematics are formed.
-template <int W>
-struct PairLanes {
-  alignas(64) double dx[W], dy[W], dz[W], dist2[W], ri[W], rj[W], mi[W], mj[W];
-  alignas(64) double dvx[W], dvy[W], dvz[W], wix[W], wiy[W], wiz[W], wjx[W], wjy[W], wjz[W];
-  alignas(64) double ci[W], cj[W];  ///< lever arms to the contact point
-  std::uint32_t i[W], j[W], e[W];
-};
 
 /// Contact kinematics of lanes 0..n-1 from their separations and velocities.
 template <int W>
@@ -73,11 +65,13 @@ inline void pair_kinematics(PairLanes<W>& q, ContactBatch<W>& b) {
 
 }  // namespace detail
 
-/// compute_pair_forces with the optional contact parts F compiled in.
-template <class Law, ContactFeatures F>
+/// compute_pair_forces with the optional contact parts F compiled in, and with
+/// Bonded the bonds stepped in the same pass (bonds non-null).
+template <class Law, ContactFeatures F, bool Bonded = false>
 PairForceStats compute_pair_forces_with(ParticleStore& p, PairList& list, const PairTable& table,
-                                        const Box& box, double dt,
-                                        std::span<const double> set_friction = {}) {
+                                        const Box& box, double dt, std::span<const double> set_friction = {},
+                                        BondStep* bonds = nullptr) {
+  static_assert(kBondLanes == kContactLanes, "a bond rides in its pair's lane");
   // The contact law's part of a pair's history line: the tangential spring, then the
   // rolling torque with F.rolling. Anything after it (a bond) is not the law's.
   constexpr int kContactPart = Law::kHistorySize + (F.rolling ? kRollingHistory : 0);
@@ -105,19 +99,22 @@ PairForceStats compute_pair_forces_with(ParticleStore& p, PairList& list, const 
   // Images differ only across periodic boundaries: elsewhere they are not even loaded.
   const bool periodic = box.any_periodic();
   ContactBatch<W> b;
-  detail::PairLanes<W> q;
+  PairLanes<W> q;
   b.n = 0;
   // The row particle whose own pair forces are being summed (flushed when its row ends).
   std::uint32_t row_i = 0;
   bool row_open = false;
   Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
-  // With joint friction: the next bond slot (bond_entry ascends with the pair index).
+  // With bonds or joint friction: the next bond slot (bond_entry ascends with the pair
+  // index).
   std::size_t slot = 0;
   const std::size_t n_slots = list.n_bonds();
+  [[maybe_unused]] BondLanes<W> bq{};
 
   auto scatter = [&]() {
     detail::pair_kinematics(q, b);
     Law::template compute_batch<F>(b, dt);
+    if constexpr (Bonded) step_bond_lanes(q, bq, b.n, p, list, *bonds);
     for (int l = 0; l < b.n; ++l) {
       const std::uint32_t i = q.i[l], j = q.j[l];
       if (!row_open || i != row_i) {
@@ -129,6 +126,16 @@ PairForceStats compute_pair_forces_with(ParticleStore& p, PairList& list, const 
         row_open = true;
         fi.setZero();
         ti.setZero();
+      }
+      if constexpr (Bonded) {
+        if (bq.on[l]) {
+          const Vec3 force(bq.fx[l], bq.fy[l], bq.fz[l]);
+          fi += force;
+          ti += Vec3(bq.tix[l], bq.tiy[l], bq.tiz[l]);
+          f[j] -= force;
+          t[j] += Vec3(bq.tjx[l], bq.tjy[l], bq.tjz[l]);
+        }
+        if (!q.touch[l]) continue;  // a bond across a gap: no contact
       }
       const Vec3 n(b.nx[l], b.ny[l], b.nz[l]);
       const Vec3 ft(b.tx[l], b.ty[l], b.tz[l]);
@@ -186,12 +193,19 @@ PairForceStats compute_pair_forces_with(ParticleStore& p, PairList& list, const 
       const double rsum = ri + rj;
       const double dist2 = d.squaredNorm();
       double* h = history + static_cast<std::size_t>(e) * stride;
-      if (dist2 >= rsum * rsum) {
+      const bool touch = dist2 < rsum * rsum;
+      [[maybe_unused]] bool has_slot = false, bonded = false;
+      if constexpr (Bonded || F.joint_friction) {
+        while (slot < n_slots && list.bond_entry[slot] < e) ++slot;
+        has_slot = slot < n_slots && list.bond_entry[slot] == e;
+        if constexpr (Bonded) bonded = has_slot && list.bond(slot)[BondSlot::kState] == BondSlot::kIntact;
+      }
+      if (!touch) {
         // Most separated pairs were separated last step too: leave their (zero)
         // history lines clean rather than write them again. Only the contact law's
         // part: a bond (after it in the line) outlives the touching.
         if (!is_zero_history(h, kContactPart)) std::fill(h, h + kContactPart, 0.0);
-        continue;
+        if (!bonded) continue;
       }
       const int l = b.n++;
       q.dx[l] = d.x();
@@ -218,11 +232,15 @@ PairForceStats compute_pair_forces_with(ParticleStore& p, PairList& list, const 
       const PairCoeffs& c = table(mi_id, mat[j]);
       b.set_coeffs(l, c);
       if constexpr (F.joint_friction) {
-        while (slot < n_slots && list.bond_entry[slot] < e) ++slot;
-        if (slot < n_slots && list.bond_entry[slot] == e) {
+        if (has_slot) {
           const double mu = set_friction[static_cast<std::size_t>(list.bond(slot)[BondSlot::kSet])];
           if (mu >= 0.0) b.friction[l] = mu;
         }
+      }
+      if constexpr (Bonded) {
+        q.touch[l] = touch;
+        bq.on[l] = bonded;
+        if (bonded) load_bond_lane(bq, l, list.bond(slot), static_cast<std::uint32_t>(slot), *bonds->model);
       }
       b.template set_features<F>(l, c, h + Law::kHistorySize);
       if constexpr (F.rolling) {
@@ -258,19 +276,30 @@ PairForceStats compute_pair_forces_with(ParticleStore& p, PairList& list, const 
 /// set_friction (BondModel::set_friction, empty: none) gives the pairs with a bond slot
 /// of a joint set, intact or a joint mark, that joint's friction.
 ///
-/// Pairs in contact are gathered into batches of kContactLanes, evaluated lane-wise
-/// (vectorised), then scattered in list order: each particle still sums its pair forces
-/// in partner-gid order, whatever the batch boundaries (which differ between ranks).
+/// With bonds (non-null) the same pass steps every intact bond (bond_forces.hpp): its
+/// loads are added to both particles, its breaks recorded, its counts returned in
+/// bonds->counts.
+///
+/// Pairs in contact, and bonded pairs, are gathered into batches of kContactLanes,
+/// evaluated lane-wise (vectorised), then scattered in list order: each particle still
+/// sums its pair forces in partner-gid order, whatever the batch boundaries (which
+/// differ between ranks). A bonded pair's particles are loaded once for both its
+/// contact and its bond.
 template <class Law>
 PairForceStats compute_pair_forces(ParticleStore& p, PairList& list, const PairTable& table, const Box& box,
-                                   double dt, int contact_history,
-                                   std::span<const double> set_friction = {}) {
+                                   double dt, int contact_history, std::span<const double> set_friction = {},
+                                   BondStep* bonds = nullptr) {
   const ContactFeatures features{table.cohesive(), contact_history > Law::kHistorySize};
   return dispatch_features(features, [&](auto tag) {
     constexpr ContactFeatures F = decltype(tag)::value;
+    constexpr ContactFeatures joints{F.cohesion, F.rolling, true};
+    if (bonds != nullptr) {
+      if (!set_friction.empty())
+        return compute_pair_forces_with<Law, joints, true>(p, list, table, box, dt, set_friction, bonds);
+      return compute_pair_forces_with<Law, F, true>(p, list, table, box, dt, {}, bonds);
+    }
     if (!set_friction.empty())
-      return compute_pair_forces_with<Law, ContactFeatures{F.cohesion, F.rolling, true}>(p, list, table, box,
-                                                                                         dt, set_friction);
+      return compute_pair_forces_with<Law, joints>(p, list, table, box, dt, set_friction);
     return compute_pair_forces_with<Law, F>(p, list, table, box, dt);
   });
 }

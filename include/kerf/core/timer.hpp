@@ -6,9 +6,9 @@
 
 namespace kerf {
 
-enum class Phase : int { Integrate, Neighbor, Comm, Force, Bonds, Walls, Fluid, Output, Other, Count };
+enum class Phase : int { Integrate, Neighbor, Comm, Force, Walls, Fluid, Output, Other, Count };
 constexpr std::array<std::string_view, static_cast<int>(Phase::Count)> kPhaseNames = {
-    "integrate", "neighbor", "comm", "force", "bonds", "walls", "fluid", "output", "other"};
+    "integrate", "neighbor", "comm", "force", "walls", "fluid", "output", "other"};
 
 class PhaseTimers {
  public:
@@ -17,8 +17,7 @@ class PhaseTimers {
   double get(Phase p) const { return total_[static_cast<int>(p)]; }
   /// Time spent computing (what load balancing should equalise), not waiting.
   double compute_seconds() const {
-    return get(Phase::Integrate) + get(Phase::Neighbor) + get(Phase::Force) + get(Phase::Bonds) +
-           get(Phase::Walls);
+    return get(Phase::Integrate) + get(Phase::Neighbor) + get(Phase::Force) + get(Phase::Walls);
   }
   void reset() { total_.fill(0.0); }
 
