@@ -10,7 +10,7 @@ sand: the sand_blade cut, dry (default widths 7.5, 15, 30 mm, 0.4 m/s, 20 mm of 
 each width gets its own bed (`kerf prepare`, the case's grains and porosity in a
 narrower periodic box), then the same cut.
 rock: the rock_linear_cut case as it stands (2000 m of water by default, --set to
-change; widths 10, 20, 40 mm); each run generates, settles and bonds its own bed, then
+change; widths 10, 20, 40, 80 mm); each run generates, settles and bonds its own bed, then
 cuts the case's 32 mm.
 RUNS/summary.json holds the means over the second half of the travel. The blade spans
 the period, so the bed is a slab of a wider cut. Output rows: width, grains, -F_x / w,
@@ -45,7 +45,7 @@ def rock_sets(w):
 CASE = {"sand": {"deck": os.path.join(CASES, "sand_blade", "case.yaml"), "sets": sand_sets, "prepare": True,
                  "widths": [0.0075, 0.015, 0.03]},
         "rock": {"deck": os.path.join(CASES, "rock_linear_cut", "case.yaml"), "sets": rock_sets, "prepare": False,
-                 "widths": [0.01, 0.02, 0.04]}}
+                 "widths": [0.01, 0.02, 0.04, 0.08]}}
 
 
 def main():
