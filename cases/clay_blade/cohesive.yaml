@@ -19,7 +19,7 @@ contact:
   model: hertz_mindlin
   pairs:
     - {materials: [clay, steel], friction: 0.364}           # external friction 20 deg, no adhesion
-    - {materials: [clay, base], surface_energy: 19.05064088441059}
+    - {materials: [clay, base], surface_energy: 20.557062307146314}
 walls:
   - {type: plane, name: floor, point: [0, 0, 0], normal: [0, 0, 1], material: base}
   - {type: plane, name: end, point: [0.11, 0, 0], normal: [-1, 0, 0], material: base}

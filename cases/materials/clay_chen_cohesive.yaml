@@ -1,4 +1,4 @@
-# clay_chen_cohesion: calibrated by scripts/lab/calibrate.py (iteration 3): cohesion 1.002e+04 Pa, friction angle 25.3 deg (triaxial at 5000, 20000 Pa)
+# clay_chen_cohesion: calibrated by scripts/lab/calibrate.py (iteration 1): cohesion 1.046e+04 Pa, friction angle 26.7 deg (triaxial at 5000, 20000 Pa)
 materials:
   clay:
     density: 2650
@@ -7,4 +7,4 @@ materials:
     restitution: 0.3
     friction: 0.577
     cohesion: 1.0e5
-    surface_energy: 19.05064088441059
+    surface_energy: 20.557062307146314

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""Virtual lab: UCS, Brazilian, triaxial and angle-of-repose tests with kerf.
+"""Virtual lab: UCS, Brazilian, triaxial, angle-of-repose and interface shear tests with kerf.
 
     lab.py ucs|brazilian MATERIAL.yaml --out DIR [--speed V] [--strain EPS] [--shift DX,DY]
     lab.py triaxial MATERIAL.yaml --confinement S3[,S3,...] --out DIR [--speed V] [--strain EPS]
     lab.py repose MATERIAL.yaml --out DIR
+    lab.py shear MATERIAL.yaml --normal SN[,SN,...] --out DIR [--speed V] [--slip S]
 
 MATERIAL.yaml holds a `materials:` entry (the rock or sand, first key) and, for a rock, a
 `bonds:` block; both are copied verbatim into the generated deck. The specimen is cut from a settled dense bed
@@ -444,15 +445,20 @@ def report(res):
 
 def parse_args(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("test", choices=["ucs", "brazilian", "triaxial", "repose"])
+    p.add_argument("test", choices=["ucs", "brazilian", "triaxial", "repose", "shear"])
     p.add_argument("material", help="YAML with materials: (rock or sand first) and, for rock, bonds:")
     p.add_argument("--out", required=True, help="output folder")
-    p.add_argument("--speed", type=float, default=0.05, help="top platen speed [m/s]")
+    p.add_argument("--speed", type=float, default=0.05, help="top platen speed (shear: the plate's) [m/s]")
     p.add_argument("--strain", type=float, default=None,
                    help="platen travel / specimen size (default 0.004 ucs, 0.003 brazilian; triaxial "
                         "0.012 rock, 0.06 sand)")
     p.add_argument("--confinement", default=None,
                    help="triaxial: confining stresses sigma3 [Pa], comma-separated (2+ for phi and c)")
+    p.add_argument("--normal", default=None,
+                   help="shear: normal stresses on the plate [Pa], comma-separated (2+ for adhesion and delta)")
+    p.add_argument("--slip", type=float, default=0.002, help="shear: plate travel [m]")
+    p.add_argument("--interface-friction", type=float, default=0.364,
+                   help="shear: friction coefficient of the plate (steel; 0.364 = tan 20 deg)")
     p.add_argument("--bed", default=DEFAULT_BED, help="settled bed CSV to cut the specimen from")
     p.add_argument("--kerf", default=os.environ.get("KERF", DEFAULT_KERF))
     p.add_argument("--shift", default="0,0",
@@ -473,6 +479,19 @@ def parse_args(argv=None):
             p.error("--confinement: give one or more confining stresses > 0 [Pa] (e.g. 2e6,5e6)")
     elif a.confinement is not None:
         p.error(f"--confinement is for the triaxial test, not {a.test}")
+    if a.test == "shear":
+        try:
+            a.normal = [float(v) for v in (a.normal or "").split(",") if v.strip()]
+        except ValueError:
+            p.error(f"--normal: '{a.normal}' is not a list of stresses [Pa] (e.g. 5e3,20e3)")
+        if not a.normal or any(not v > 0 for v in a.normal):
+            p.error("--normal: give one or more normal stresses > 0 [Pa] (e.g. 5e3,20e3)")
+        if not a.slip > 0:
+            p.error(f"--slip: {a.slip:g} m; must be > 0 (e.g. 0.002)")
+        if not a.interface_friction >= 0:
+            p.error(f"--interface-friction: {a.interface_friction:g}; must be >= 0")
+    elif a.normal is not None:
+        p.error(f"--normal is for the shear test, not {a.test}")
     if a.strain is None and a.test in ("ucs", "brazilian"):
         a.strain = 0.004 if a.test == "ucs" else 0.003
     return a
@@ -492,6 +511,10 @@ def main(argv=None):
             args.strain = 0.012 if bonded(bonds) else 0.06
         res = triaxial.triaxial_test(args, rock, mats, bonds, bed)
         reporter = triaxial.report
+    elif args.test == "shear":
+        import shear
+        res = shear.shear_test(args, rock, mats, bonds, bed)
+        reporter = shear.report
     elif args.test == "repose":
         import repose
         res = repose.repose_test(args, rock, mats, bonds, bed)

@@ -162,7 +162,9 @@ def analyse(s, lo, hi, sigma3, until):
     lateral = [ws[name] for name, _, _ in LATERAL]
     sig3 = np.mean(lateral, axis=0)
     sig1 = 0.5 * (ws["top"] + ws["bottom"])
-    iso = int(np.argmax(s["time"] >= until))  # first row of the axial phase
+    # The isotropic state: the last row whose steps all lie in the isotropic phase (the next
+    # one, a series interval later, already has the platens moving).
+    iso = int(np.flatnonzero(s["time"] <= until * (1.0 + 1e-12))[-1])
     vol = gap["x"] * gap["y"] * gap["z"]
     eps_a = 1.0 - gap["z"] / gap["z"][iso]
     eps_v = 1.0 - vol / vol[iso]

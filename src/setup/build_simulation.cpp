@@ -403,6 +403,40 @@ void derive_particle_masses(Simulation& sim) {
 constexpr double kBondDefaultDtFraction = 0.15;
 constexpr double kBondMaxDtFraction = 0.4;
 
+// Smallest cohesive contact time of any particle with any partner it can touch: the other
+// particles' materials (with the largest radius, whose R* is stiffest) and the surfaces'.
+template <class Law>
+double cohesive_reference_time(const Simulation& sim, double& r_crit) {
+  const auto& p = sim.particles;
+  const int n = sim.pairs.size();
+  std::vector<char> partner(static_cast<std::size_t>(n), 0), surface(static_cast<std::size_t>(n), 0);
+  for (std::size_t i = 0; i < p.n_owned(); ++i) partner[static_cast<std::size_t>(p.material[i])] = 1;
+  for (int b = 0; b < n; ++b)
+    partner[static_cast<std::size_t>(b)] =
+        sim.comm.max(partner[static_cast<std::size_t>(b)] ? 1.0 : 0.0) > 0.0;
+  for (const auto& s : sim.surfaces) surface[static_cast<std::size_t>(s->material())] = 1;
+  double t_min = INFINITY, r_min = 0.0;
+  for (std::size_t i = 0; i < p.n_owned(); ++i) {
+    const int a = p.material[i];
+    const double r = p.radius[i];
+    for (int b = 0; b < n; ++b) {
+      double t = INFINITY;
+      if (partner[static_cast<std::size_t>(b)])
+        t = Law::cohesive_reference_time(sim.pairs(a, b), r * sim.max_radius / (r + sim.max_radius),
+                                         p.mass[i]);
+      if (surface[static_cast<std::size_t>(b)])
+        t = std::min(t, Law::cohesive_reference_time(sim.pairs.surface(a, b), r, p.mass[i]));
+      if (t < t_min) {
+        t_min = t;
+        r_min = r;
+      }
+    }
+  }
+  const double t = sim.comm.min(t_min);
+  r_crit = sim.comm.max(t_min == t ? r_min : 0.0);
+  return t;
+}
+
 void finalize_particle_dependent(const Deck& deck, Simulation& sim) {
   const auto& p = sim.particles;
   double r_max = 0.0, r_sum = 0.0;
@@ -444,6 +478,18 @@ void finalize_particle_dependent(const Deck& deck, Simulation& sim) {
     ts.reference_name = Law::kReferenceTimeName;
     ts.max_fraction = Law::kMaxDtFraction;
     default_fraction = Law::kDefaultDtFraction;
+    if constexpr (requires { Law::cohesive_reference_time(PairCoeffs{}, 1.0, 1.0); }) {
+      if (!sim.pairs.cohesive()) return;
+      double r_coh = 0.0;
+      const double t_coh = cohesive_reference_time<Law>(sim, r_coh);
+      if (Law::kCohesiveMaxDtFraction * t_coh < ts.max_fraction * ts.reference_time) {
+        ts.reference_time = t_coh;
+        ts.reference_name = "cohesive contact time sqrt(m / k_n) at the pull-off overlap";
+        ts.max_fraction = Law::kCohesiveMaxDtFraction;
+        default_fraction = Law::kCohesiveDefaultDtFraction;
+        r_crit = r_coh;
+      }
+    }
   });
   // Bonds add their axial stiffness kn Abar: where that limits the step more than the
   // contact law does, the bond time is the reference (doc/physics.md "Bonds").

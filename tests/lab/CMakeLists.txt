@@ -38,3 +38,12 @@ add_test(NAME lab_clay_triaxial_cohesion
           $<TARGET_FILE:kerf> --targets ${PROJECT_SOURCE_DIR}/cases/lab/targets/clay_chen_cohesion.yaml)
 set_tests_properties(lab_sand_triaxial_repose lab_sandstone_triaxial lab_clay_triaxial_cohesion PROPERTIES LABELS verification
   ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 480)
+
+# Interface shear (scripts/lab/shear.py) of the calibrated clay on a steel plate: Coulomb's
+# bound tau <= mu sigma_n without a wall surface energy, an adhesion above it with one.
+add_test(NAME lab_clay_interface_shear
+  COMMAND ${KERF_PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_shear.py
+          ${PROJECT_SOURCE_DIR}/cases/materials/clay_chen_cohesive.yaml ${CMAKE_BINARY_DIR}/tests/lab_runs/clay_shear
+          $<TARGET_FILE:kerf>)
+set_tests_properties(lab_clay_interface_shear PROPERTIES LABELS verification
+  ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)

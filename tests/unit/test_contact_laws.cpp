@@ -343,6 +343,36 @@ TEST(ReferenceTime, HertzIsRayleighTime) {
   EXPECT_NEAR(HertzMindlin::reference_time(m, 2 * r, 1.0, 0.0), 2 * t, kRel * t);
 }
 
+TEST(ReferenceTime, HertzCohesiveTimeIsTheStiffnessAtSeveralPullOffs) {
+  // Chen's clay grains with the calibrated DMT surface energy.
+  auto table = [](double gamma) {
+    MaterialTable mats;
+    Material m = material("clay", 5e7, 0.3, 0.3, 0.577);
+    m.surface_energy = gamma;
+    mats.add(m);
+    return PairTable(mats, {});
+  };
+  const double r = 0.5e-3, r_eff = 0.5 * r, mass = 2650.0 * 4.0 / 3.0 * kPi * r * r * r;
+  const PairCoeffs c = table(19.05)(0, 0);
+  const double t = HertzMindlin::cohesive_reference_time(c, r_eff, mass);
+  // The stiffness m / t^2 is 2 E* sqrt(R* delta): at that delta the Hertz force is the
+  // factor's pull-offs.
+  const double k = mass / (t * t);
+  const double overlap = (k / (2.0 * c.e_star)) * (k / (2.0 * c.e_star)) / r_eff;
+  const double f = (4.0 / 3.0) * c.e_star * std::sqrt(r_eff) * std::pow(overlap, 1.5);
+  EXPECT_NEAR(f, HertzMindlin::kCohesiveLoadFactor * 2.0 * kPi * 19.05 * r_eff, 1e-9 * f);
+  // This clay's overlap there is about 8% of the radius (the settled layer's deepest: 8.5%),
+  // and its time under the Rayleigh time: at 0.2 of the latter the layer never rests.
+  EXPECT_NEAR(overlap / r, 0.081, 0.002);
+  const double t_rayleigh =
+      HertzMindlin::reference_time(material("clay", 5e7, 0.3, 0.3, 0.577), r, mass, 0.0);
+  EXPECT_LT(HertzMindlin::kCohesiveMaxDtFraction * t, 0.2 * t_rayleigh);
+  // delta ~ Gamma^(2/3), k ~ sqrt(delta): t ~ Gamma^(-1/6).
+  EXPECT_NEAR(HertzMindlin::cohesive_reference_time(table(64.0 * 19.05)(0, 0), r_eff, mass), 0.5 * t,
+              1e-12 * t);
+  EXPECT_TRUE(std::isinf(HertzMindlin::cohesive_reference_time(table(0.0)(0, 0), r_eff, mass)));
+}
+
 TEST(ReferenceTime, LinearIsSqrtMassOverStiffness) {
   const Material m = material("lin", 0.0, 0.3, 0.5, 0.5, 1e5);
   const double mass = 4e-4, kn = 2.5e5;

@@ -4,6 +4,7 @@
 // section 2, doc/physics.md). The damped normal force is not clipped at zero, so it can
 // turn slightly attractive just before separation (as in LIGGGHTS).
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "kerf/contact/contact_features.hpp"
@@ -22,6 +23,15 @@ struct HertzMindlin {
   static constexpr double kDefaultDtFraction = 0.2;
   static constexpr double kMaxDtFraction = 0.3;
   static constexpr const char* kReferenceTimeName = "Rayleigh time";
+  /// A DMT pull-off presses grains into each other far deeper than any load of a cohesionless
+  /// bed: the Hertz stiffness there, not the Rayleigh time, limits the step. The packing's
+  /// deepest contacts carry about this many pull-offs (doc/physics.md "Time step"; the
+  /// settled clay layer of `lab.py shear` under 5 kPa: 5.2, overlap 0.085 r).
+  static constexpr double kCohesiveLoadFactor = 5.0;
+  /// Fractions of the cohesive contact time, as the linear law's of its sqrt(m/k): the clay
+  /// layer rested at 0.16 and 0.19 of it and never came to rest at 0.25.
+  static constexpr double kCohesiveDefaultDtFraction = 0.15;
+  static constexpr double kCohesiveMaxDtFraction = 0.2;
 
   /// history: kHistorySize doubles, then kRollingHistory more with F.rolling.
   template <ContactFeatures F = ContactFeatures{}>
@@ -53,6 +63,15 @@ struct HertzMindlin {
   static double reference_time(const Material& m, double radius, double /*mass*/, double /*max_kn*/) {
     return std::numbers::pi * radius * std::sqrt(m.density / m.shear_modulus()) /
            (0.1631 * m.poisson_ratio + 0.8766);
+  }
+
+  /// Cohesive contact time sqrt(m / k_n(delta_c)): k_n at the overlap delta_c where the Hertz
+  /// force is kCohesiveLoadFactor pull-offs 2 pi Gamma R*; infinite without a pull-off.
+  static double cohesive_reference_time(const PairCoeffs& c, double r_eff, double mass) {
+    if (!(c.pull_off_2pi > 0.0) || !(c.e_star > 0.0)) return std::numeric_limits<double>::infinity();
+    const double force = kCohesiveLoadFactor * c.pull_off_2pi * r_eff;
+    const double overlap = std::cbrt(std::pow(force / ((4.0 / 3.0) * c.e_star * std::sqrt(r_eff)), 2.0));
+    return std::sqrt(mass / normal_stiffness(c, r_eff, overlap));
   }
 
   /// Tangent normal stiffness dF_n/d(overlap) = 2 E* sqrt(R* overlap) (servo wall gains).
