@@ -22,6 +22,13 @@ Clay: targets.yaml {name, cohesion [Pa], material: base material file, [confinem
 cohesion grows with Gamma / r, so Gamma is scaled by c_t / c until bracketed, then
 interpolated. Gamma stops where the grains' equilibrium overlap would pass
 MAX_DMT_OVERLAP of their radius: a target beyond that needs stiffer grains.
+
+Adhesion: targets.yaml {name, adhesion [Pa], material: base material file (the clay,
+its cohesion already calibrated), [normal: [sigma_n, ...] Pa], [interface_friction],
+[material_out]}. Each iteration runs lab.py's interface shear at the normal stresses and
+moves the grains' wall surface energy (materials.<name>.wall_surface_energy): scaled by
+a_t / a until bracketed, then interpolated. It stops at the grains' own surface energy,
+and where the slip moves into the layer: an interface is not stronger than the soil.
 """
 import argparse
 import csv
@@ -34,6 +41,7 @@ import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import lab  # noqa: E402
+import shear  # noqa: E402
 
 # Measured on the first guess (bond modulus 8 GPa, kn/ks 2.5, sigma_c 5, tau_c 10 MPa):
 # E/Ebar 0.4, nu 0.15, UCS/sigma_c 0.44, BTS/sigma_c 0.054: the start scales with these.
@@ -76,6 +84,7 @@ class TargetError(Exception):
 ROCK_KEYS = set(KEYS) | {"density", "initial"}
 SAND_KEYS = {"friction_angle", "material", "confinement"}
 CLAY_KEYS = {"cohesion", "material", "confinement"}
+ADHESION_KEYS = {"adhesion", "material", "normal", "interface_friction"}
 COMMON_KEYS = {"name", "material_out"}
 SAND_CONFINEMENT = [1.0e4, 2.0e4]   # default sigma3 of the sand triaxial [Pa]
 CLAY_CONFINEMENT = [2.0e3, 5.0e3]   # and of the clay's: near the cohesion it is fitted to
@@ -84,16 +93,28 @@ CLAY_CONFINEMENT = [2.0e3, 5.0e3]   # and of the clay's: near the cohesion it is
 COHESION_PER_GAMMA_OVER_R = 0.26
 MAX_DMT_OVERLAP = 0.05    # of the radius, at the pull-off equilibrium of two grains
 RESOLVED_COHESION = 500.0  # [Pa]: a two-confinement fit scatters by about 50 Pa
+# Default normal stresses of the interface shear [Pa]: low, as on a cutting blade, and so
+# the slip stays at the plate (at 20 kPa an adhesion of a quarter of c moved it into the layer).
+ADHESION_NORMAL = [2.0e3, 5.0e3]
+# Measured on the calibrated clay (r 0.5 mm, plate friction 0.364): no wall surface energy
+# gives an intercept of 0.49 kPa (the sliding line's curvature, not adhesion), Gamma_w
+# 5.14 J/m^2 gives 1.65 kPa: a ~ 0.11 Gamma_w / r above it. The first guess.
+ADHESION_PER_GAMMA_OVER_R = 0.11
+RESOLVED_ADHESION = 1000.0  # [Pa]: twice that intercept
 
 
 def check_keys(t, path):
     """Only targets the calibration knows: a rock's (E, nu, UCS, BTS) or a sand's
     (friction_angle), not both."""
     for k in t:
-        if k not in ROCK_KEYS | SAND_KEYS | CLAY_KEYS | COMMON_KEYS:
+        if k not in ROCK_KEYS | SAND_KEYS | CLAY_KEYS | ADHESION_KEYS | COMMON_KEYS:
             raise TargetError(f"{path}: {k}: unsupported target; supported: rock E, nu, UCS, BTS "
                               "(with density, initial), sand friction_angle or clay cohesion (with material, "
-                              "confinement), name, material_out")
+                              "confinement), clay adhesion (with material, normal, interface_friction), name, "
+                              "material_out")
+    if "adhesion" in t and (any(k in t for k in KEYS) or "friction_angle" in t or "cohesion" in t):
+        raise TargetError(f"{path}: adhesion: a wall target; give it alone, not with cohesion, friction_angle "
+                          "or the rock targets (calibrate the clay's cohesion first, then its adhesion)")
     if "cohesion" in t and (any(k in t for k in KEYS) or "friction_angle" in t):
         raise TargetError(f"{path}: cohesion: a clay target; give it alone, not with friction_angle or the "
                           "rock targets (the grains' friction stays the base material's)")
@@ -108,6 +129,10 @@ def sand_mode(t):
 
 def clay_mode(t):
     return "cohesion" in t
+
+
+def adhesion_mode(t):
+    return "adhesion" in t
 
 
 def check_granular_base(t, path, default_confinement):
@@ -131,6 +156,28 @@ def check_clay_targets(t, path):
     check_granular_base(t, path, CLAY_CONFINEMENT)
 
 
+def check_adhesion_targets(t, path):
+    a = t["adhesion"]
+    if not a >= RESOLVED_ADHESION:
+        raise TargetError(f"{path}: adhesion: {a:g} Pa is below what the interface shear resolves "
+                          f"(>= {RESOLVED_ADHESION:g} Pa: without any wall surface energy its fit gives about "
+                          "500 Pa)")
+    check_granular_base(t, path, [])
+    with open(t["material"]) as f:
+        grain = next(iter(yaml.safe_load(f)["materials"].values()))
+    if not float(grain.get("surface_energy", 0.0)) > 0:
+        raise TargetError(f"{path}: material: {t['material']} has no surface_energy: the wall surface energy is "
+                          "capped by the grains' own (an interface is not stronger than the soil); calibrate "
+                          "the cohesion first")
+    for v in t.get("normal", ADHESION_NORMAL):
+        if not v > 0:
+            raise TargetError(f"{path}: normal: {v:g} Pa is out of range: must be > 0")
+    if len(t.get("normal", ADHESION_NORMAL)) < 2:
+        raise TargetError(f"{path}: normal: give two or more normal stresses (the line a + sigma_n tan delta)")
+    if not t.get("interface_friction", 0.364) >= 0:
+        raise TargetError(f"{path}: interface_friction: {t['interface_friction']:g} is out of range: must be >= 0")
+
+
 def check_sand_targets(t, path):
     phi = t["friction_angle"]
     if not 0.0 < phi < 90.0:
@@ -148,6 +195,9 @@ def check_targets(t, path):
         return
     if clay_mode(t):
         check_clay_targets(t, path)
+        return
+    if adhesion_mode(t):
+        check_adhesion_targets(t, path)
         return
     for k in KEYS:
         if k not in t:
@@ -167,11 +217,12 @@ def load_targets(path):
     """targets.yaml with its numbers as floats (YAML 1.1 reads 8.0e9 as a string)."""
     with open(path) as f:
         t = yaml.safe_load(f)
-    for k in KEYS + ["density", "friction_angle", "cohesion"]:
+    for k in KEYS + ["density", "friction_angle", "cohesion", "adhesion", "interface_friction"]:
         if k in t:
             t[k] = float(t[k])
-    if "confinement" in t:
-        t["confinement"] = [float(v) for v in t["confinement"]]
+    for k in ("confinement", "normal"):
+        if k in t:
+            t[k] = [float(v) for v in t[k]]
     if "material" in t and not os.path.isabs(t["material"]):
         # Relative to the targets file's folder, or else to the working directory.
         beside = os.path.join(os.path.dirname(os.path.abspath(path)), t["material"])
@@ -295,22 +346,32 @@ def next_friction(rows, target):
 MIN_FRICTION, MAX_FRICTION = 0.01, 5.0
 
 
-def calibrate_grain_value(t, a, base, knob, value, quantity, confinement, next_value, at_limit, header):
-    """The granular calibrations' loop: set the base material's `knob` (friction, or
-    surface_energy), run the triaxial, move the knob by next_value(rows) until the fitted
-    `quantity` (friction_angle or cohesion) is within the tolerance of its target; writes
-    iterations.csv and the material of the best iteration, whose first line header(best)
-    says what it measured."""
+def triaxial_measurer(t, a, confinement):
+    """measure(doc, work) for calibrate_grain_value: the triaxial's friction angle and cohesion."""
+    def measure(doc, work):
+        phi, c, secs = measure_triaxial(t, doc, work, a.speed, confinement)
+        return {"friction_angle": phi, "cohesion": c}, secs
+    return measure
+
+
+UNITS = {"friction_angle": "deg", "cohesion": "Pa", "adhesion": "Pa", "grip": ""}
+
+
+def calibrate_grain_value(t, a, base, knob, value, quantity, measure, next_value, at_limit, header):
+    """The granular calibrations' loop: set the base material's `knob` (friction,
+    surface_energy or wall_surface_energy), measure(doc, work) its properties, move the knob
+    by next_value(rows) until `quantity` (friction_angle, cohesion or adhesion) is within the
+    tolerance of its target; writes iterations.csv and the material of the best iteration,
+    whose first line header(best) says what it measured."""
     target, rows = t[quantity], []
     for it in range(a.max_iter):
-        phi, c, secs = measure_triaxial(t, with_grain_value(base, knob, value), os.path.join(a.out, f"it{it:02d}"),
-                                        a.speed, confinement)
-        got = {"friction_angle": phi, "cohesion": c}[quantity]
-        row = {"iteration": it, knob: value, "friction_angle": phi, "cohesion": c,
-               "error": abs(got / target - 1.0) if got == got else float("inf"), "seconds": secs}
+        got, secs = measure(with_grain_value(base, knob, value), os.path.join(a.out, f"it{it:02d}"))
+        q = got[quantity]
+        row = {"iteration": it, knob: value, **got,
+               "error": abs(q / target - 1.0) if q == q else float("inf"), "seconds": secs}
         rows.append(row)
-        print(f"it {it:2d}: {knob} {value:.4g} | friction angle {phi:.3g} deg, cohesion {c:.4g} Pa "
-              f"(target {quantity} {target:g}) ({secs:.0f} s)", flush=True)
+        shown = ", ".join(f"{k.replace('_', ' ')} {v:.4g} {UNITS.get(k, '')}".rstrip() for k, v in got.items())
+        print(f"it {it:2d}: {knob} {value:.4g} | {shown} (target {quantity} {target:g}) ({secs:.0f} s)", flush=True)
         write_table(os.path.join(a.out, "iterations.csv"), rows)
         if row["error"] <= a.tol:
             break
@@ -337,7 +398,7 @@ def calibrate_sand(t, a):
         base = yaml.safe_load(f)
     friction = float(next(iter(base["materials"].values())).get("friction", 0.5))
     return calibrate_grain_value(
-        t, a, base, "friction", friction, "friction_angle", SAND_CONFINEMENT,
+        t, a, base, "friction", friction, "friction_angle", triaxial_measurer(t, a, SAND_CONFINEMENT),
         lambda rows: next_friction(rows, t["friction_angle"]),
         lambda v: f"friction at its limit {v:g}: the target is out of reach of sliding friction alone "
                   "(spheres roll: add rolling_friction to the material)",
@@ -361,21 +422,25 @@ def max_surface_energy(grain, r):
     return 4.0 / 3.0 * e_star * math.sqrt(r_eff) * (MAX_DMT_OVERLAP * r) ** 1.5 / (2.0 * math.pi * r_eff)
 
 
-def next_surface_energy(rows, target, gamma_max):
-    """Monotone search: scale by c_t / c until bracketed (x 4 while no cohesion shows),
-    then interpolate linearly inside the bracket."""
-    below = [r for r in rows if not r["cohesion"] >= target]
-    above = [r for r in rows if r["cohesion"] >= target]
+def next_scaled_value(rows, knob, quantity, target, value_max):
+    """Monotone search for a knob that `quantity` grows with: scale by target / measured
+    until bracketed (x 4 while nothing shows), then interpolate linearly in the bracket."""
+    below = [r for r in rows if not r[quantity] >= target]
+    above = [r for r in rows if r[quantity] >= target]
     if below and above:
-        lo = max(below, key=lambda r: r["surface_energy"])
-        hi = min(above, key=lambda r: r["surface_energy"])
-        c_lo = max(lo["cohesion"], 0.0) if lo["cohesion"] == lo["cohesion"] else 0.0
-        w = (target - c_lo) / (hi["cohesion"] - c_lo)
-        return lo["surface_energy"] + w * (hi["surface_energy"] - lo["surface_energy"])
+        lo = max(below, key=lambda r: r[knob])
+        hi = min(above, key=lambda r: r[knob])
+        q_lo = max(lo[quantity], 0.0) if lo[quantity] == lo[quantity] else 0.0
+        w = (target - q_lo) / (hi[quantity] - q_lo)
+        return lo[knob] + w * (hi[knob] - lo[knob])
     last = rows[-1]
-    c = last["cohesion"]
-    factor = target / c if c == c and c > 0 else 4.0
-    return min(gamma_max, last["surface_energy"] * min(4.0, max(0.25, factor)))
+    q = last[quantity]
+    factor = target / q if q == q and q > 0 else 4.0
+    return min(value_max, last[knob] * min(4.0, max(0.25, factor)))
+
+
+def next_surface_energy(rows, target, gamma_max):
+    return next_scaled_value(rows, "surface_energy", "cohesion", target, gamma_max)
 
 
 def calibrate_clay(t, a):
@@ -390,13 +455,70 @@ def calibrate_clay(t, a):
           f"(equilibrium overlap {MAX_DMT_OVERLAP:g} r)", flush=True)
     confinement = ", ".join(f"{v:g}" for v in t.get("confinement", CLAY_CONFINEMENT))
     return calibrate_grain_value(
-        t, a, base, "surface_energy", gamma, "cohesion", CLAY_CONFINEMENT,
+        t, a, base, "surface_energy", gamma, "cohesion", triaxial_measurer(t, a, CLAY_CONFINEMENT),
         lambda rows: next_surface_energy(rows, target, gamma_max),
         lambda v: f"surface energy at its limit {v:.4g} J/m^2: the target is out of reach of these grains "
                   "(raise youngs_modulus, or coarsen the grains less)",
         lambda best: f"{t.get('name', 'clay')}: calibrated by scripts/lab/calibrate.py (iteration "
                      f"{best['iteration']}): cohesion {best['cohesion']:.4g} Pa, friction angle "
                      f"{best['friction_angle']:.3g} deg (triaxial at {confinement} Pa)")
+
+
+def shear_measurer(t, a):
+    """measure(doc, work): the interface shear's adhesion, external friction angle and the
+    largest grip over the normal stresses (the slip in the layer above GRIP_SLIDES)."""
+    normal = ",".join(f"{v:g}" for v in t.get("normal", ADHESION_NORMAL))
+
+    def measure(doc, work):
+        os.makedirs(work, exist_ok=True)
+        mat = os.path.join(work, "material.yaml")
+        lab.write_yaml(doc, mat)
+        res = lab.main(["shear", mat, "--out", os.path.join(work, "shear"), "--normal", normal,
+                        "--interface-friction", str(t.get("interface_friction", 0.364)), "--speed", str(a.speed)])
+        grip = max(r["grip"] for r in res["runs"])
+        if grip >= shear.GRIP_SLIDES:
+            print(f"warning: the slip moved into the layer (grip {grip:.2f}): the adhesion measured is the soil's "
+                  "strength beside the plate, its ceiling")
+        return {"adhesion": res["fit"]["adhesion"], "friction_angle": res["fit"]["friction_angle"],
+                "grip": grip}, res["wall_seconds"]
+    return measure
+
+
+def calibrate_adhesion(t, a):
+    with open(t["material"]) as f:
+        base = yaml.safe_load(f)
+    grain = next(iter(base["materials"].values()))
+    gamma_max = float(grain.get("surface_energy", 0.0))
+    r = mean_bed_radius()
+    target = t["adhesion"]
+    gamma = min(gamma_max, float(grain.get("wall_surface_energy", 0.0)) or target * r / ADHESION_PER_GAMMA_OVER_R)
+    print(f"grains: mean radius {r * 1e3:.3g} mm; wall surface energy at most {gamma_max:.4g} J/m^2 (the grains' "
+          "own)", flush=True)
+    normal = ", ".join(f"{v:g}" for v in t.get("normal", ADHESION_NORMAL))
+
+    knob = "wall_surface_energy"
+
+    def next_value(rows):
+        """The search over the runs that slid at the plate; a run whose slip went into the
+        layer measured the soil, not the interface, and caps the knob: past it, halve the
+        gap below it (or the step under 2% of it), and stop when that gap is 2% of it."""
+        plate = [r for r in rows if r["grip"] < shear.GRIP_SLIDES]
+        layer = [r[knob] for r in rows if r["grip"] >= shear.GRIP_SLIDES]
+        nxt = next_scaled_value(plate, knob, "adhesion", target, gamma_max) if plate else 0.0
+        if not layer:
+            return nxt
+        ceiling = min(layer)
+        if 0.0 < nxt < 0.98 * ceiling:
+            return nxt
+        floor = max([r[knob] for r in plate if r[knob] < ceiling], default=0.0)
+        return rows[-1][knob] if ceiling - floor <= 0.02 * ceiling else 0.5 * (floor + ceiling)
+    return calibrate_grain_value(
+        t, a, base, knob, gamma, "adhesion", shear_measurer(t, a), next_value,
+        lambda v: f"wall surface energy {v:.4g} J/m^2: the target is out of reach: the soil beside the plate "
+                  "gives way first (the slip moved into the layer), or the grains' own surface energy is reached",
+        lambda best: f"{t.get('name', 'clay')}: calibrated by scripts/lab/calibrate.py (iteration "
+                     f"{best['iteration']}): adhesion {best['adhesion']:.4g} Pa, external friction angle "
+                     f"{best['friction_angle']:.3g} deg (interface shear at {normal} Pa)")
 
 
 def main(argv=None):
@@ -421,6 +543,8 @@ def main(argv=None):
         return calibrate_sand(t, a)
     if clay_mode(t):
         return calibrate_clay(t, a)
+    if adhesion_mode(t):
+        return calibrate_adhesion(t, a)
     p = initial_guess(t)
     rows, best = [], None
     for it in range(a.max_iter):
