@@ -26,4 +26,4 @@ walls:
 fluid:
   mode: off
 guards:
-  max_overlap: 0.2           # the pull-off presses grains to 3% of their radius at rest, up to 11% while cut
+  max_overlap: 0.3           # the pull-off presses grains to 3-6.5% of their radius at rest, past 20% in the chip

@@ -27,7 +27,8 @@ Adhesion: targets.yaml {name, adhesion [Pa], material: base material file (the c
 its cohesion already calibrated), [normal: [sigma_n, ...] Pa], [interface_friction],
 [material_out]}. Each iteration runs lab.py's interface shear at the normal stresses and
 moves the grains' wall surface energy (materials.<name>.wall_surface_energy): scaled by
-a_t / a until bracketed, then interpolated. It stops at the grains' own surface energy,
+a_t / a until bracketed, then interpolated. The adhesion is the mean excess of the sliding
+shear stress over the same grains' without a wall surface energy (one reference run). It stops at the grains' own surface energy,
 and where the slip moves into the layer: an interface is not stronger than the soil.
 """
 import argparse
@@ -96,11 +97,10 @@ RESOLVED_COHESION = 500.0  # [Pa]: a two-confinement fit scatters by about 50 Pa
 # Default normal stresses of the interface shear [Pa]: low, as on a cutting blade, and so
 # the slip stays at the plate (at 20 kPa an adhesion of a quarter of c moved it into the layer).
 ADHESION_NORMAL = [2.0e3, 5.0e3]
-# Measured on the calibrated clay (r 0.5 mm, plate friction 0.364): no wall surface energy
-# gives an intercept of 0.49 kPa (the sliding line's curvature, not adhesion), Gamma_w
-# 5.14 J/m^2 gives 1.65 kPa: a ~ 0.11 Gamma_w / r above it. The first guess.
-ADHESION_PER_GAMMA_OVER_R = 0.11
-RESOLVED_ADHESION = 1000.0  # [Pa]: twice that intercept
+# Measured on the calibrated clay (r 0.5 mm, plate friction 0.364): Gamma_w 5.14 J/m^2
+# raised the sliding shear stress at 5 kPa by 1.06 kPa: a ~ 0.1 Gamma_w / r. The first guess.
+ADHESION_PER_GAMMA_OVER_R = 0.1
+RESOLVED_ADHESION = 1000.0  # [Pa]: several times a run's scatter (0.1-0.3 kPa)
 
 
 def check_keys(t, path):
@@ -160,8 +160,7 @@ def check_adhesion_targets(t, path):
     a = t["adhesion"]
     if not a >= RESOLVED_ADHESION:
         raise TargetError(f"{path}: adhesion: {a:g} Pa is below what the interface shear resolves "
-                          f"(>= {RESOLVED_ADHESION:g} Pa: without any wall surface energy its fit gives about "
-                          "500 Pa)")
+                          f"(>= {RESOLVED_ADHESION:g} Pa: a run's sliding stress scatters by 0.1-0.3 kPa)")
     check_granular_base(t, path, [])
     with open(t["material"]) as f:
         grain = next(iter(yaml.safe_load(f)["materials"].values()))
@@ -354,7 +353,7 @@ def triaxial_measurer(t, a, confinement):
     return measure
 
 
-UNITS = {"friction_angle": "deg", "cohesion": "Pa", "adhesion": "Pa", "grip": ""}
+UNITS = {"friction_angle": "deg", "cohesion": "Pa", "adhesion": "Pa", "fit_adhesion": "Pa", "grip": ""}
 
 
 def calibrate_grain_value(t, a, base, knob, value, quantity, measure, next_value, at_limit, header):
@@ -464,23 +463,35 @@ def calibrate_clay(t, a):
                      f"{best['friction_angle']:.3g} deg (triaxial at {confinement} Pa)")
 
 
-def shear_measurer(t, a):
-    """measure(doc, work): the interface shear's adhesion, external friction angle and the
-    largest grip over the normal stresses (the slip in the layer above GRIP_SLIDES)."""
+def run_shear(t, a, doc, work):
+    """lab.py shear of a material document at the target's normal stresses."""
+    os.makedirs(work, exist_ok=True)
+    mat = os.path.join(work, "material.yaml")
+    lab.write_yaml(doc, mat)
     normal = ",".join(f"{v:g}" for v in t.get("normal", ADHESION_NORMAL))
+    return lab.main(["shear", mat, "--out", os.path.join(work, "shear"), "--normal", normal,
+                     "--interface-friction", str(t.get("interface_friction", 0.364)), "--speed", str(a.speed)])
 
+
+def shear_measurer(t, a, reference):
+    """measure(doc, work): the adhesion as the mean excess of the sliding shear stress over
+    the cohesionless interface's (`reference`, the same grains without a wall surface
+    energy, its tau / sigma_n) at each normal stress. A line fitted through two or three sliding
+    stresses a few kPa apart turns their 0.1-0.3 kPa scatter into intercepts that jump
+    by kPa; the excess at each stress does not. Also the fit's intercept and delta, and
+    the largest grip (the slip in the layer from GRIP_SLIDES on)."""
     def measure(doc, work):
-        os.makedirs(work, exist_ok=True)
-        mat = os.path.join(work, "material.yaml")
-        lab.write_yaml(doc, mat)
-        res = lab.main(["shear", mat, "--out", os.path.join(work, "shear"), "--normal", normal,
-                        "--interface-friction", str(t.get("interface_friction", 0.364)), "--speed", str(a.speed)])
+        res = run_shear(t, a, doc, work)
         grip = max(r["grip"] for r in res["runs"])
         if grip >= shear.GRIP_SLIDES:
             print(f"warning: the slip moved into the layer (grip {grip:.2f}): the adhesion measured is the soil's "
                   "strength beside the plate, its ceiling")
-        return {"adhesion": res["fit"]["adhesion"], "friction_angle": res["fit"]["friction_angle"],
-                "grip": grip}, res["wall_seconds"]
+        # The reference's tau / sigma_n at this run's own normal stress (the servo holds each
+        # within a few per cent of its target, not at the same value).
+        excess = [r["tau_sliding"] - r0["tau_sliding"] / r0["sigma_n"] * r["sigma_n"]
+                  for r, r0 in zip(res["runs"], reference["runs"])]
+        return {"adhesion": sum(excess) / len(excess), "fit_adhesion": res["fit"]["adhesion"],
+                "friction_angle": res["fit"]["friction_angle"], "grip": grip}, res["wall_seconds"]
     return measure
 
 
@@ -497,6 +508,10 @@ def calibrate_adhesion(t, a):
     normal = ", ".join(f"{v:g}" for v in t.get("normal", ADHESION_NORMAL))
 
     knob = "wall_surface_energy"
+    reference = run_shear(t, a, with_grain_value(base, knob, 0.0), os.path.join(a.out, "reference"))
+    ratio0 = sum(r["tau_sliding"] / r["sigma_n"] for r in reference["runs"]) / len(reference["runs"])
+    print("reference (no wall surface energy): sliding shear stress " +
+          ", ".join(f"{r['tau_sliding']:.4g} Pa at {r['sigma_n']:.4g} Pa" for r in reference["runs"]), flush=True)
 
     def next_value(rows):
         """The search over the runs that slid at the plate; a run whose slip went into the
@@ -513,12 +528,12 @@ def calibrate_adhesion(t, a):
         floor = max([r[knob] for r in plate if r[knob] < ceiling], default=0.0)
         return rows[-1][knob] if ceiling - floor <= 0.02 * ceiling else 0.5 * (floor + ceiling)
     return calibrate_grain_value(
-        t, a, base, knob, gamma, "adhesion", shear_measurer(t, a), next_value,
+        t, a, base, knob, gamma, "adhesion", shear_measurer(t, a, reference), next_value,
         lambda v: f"wall surface energy {v:.4g} J/m^2: the target is out of reach: the soil beside the plate "
                   "gives way first (the slip moved into the layer), or the grains' own surface energy is reached",
         lambda best: f"{t.get('name', 'clay')}: calibrated by scripts/lab/calibrate.py (iteration "
-                     f"{best['iteration']}): adhesion {best['adhesion']:.4g} Pa, external friction angle "
-                     f"{best['friction_angle']:.3g} deg (interface shear at {normal} Pa)")
+                     f"{best['iteration']}): adhesion {best['adhesion']:.4g} Pa over the cohesionless interface "
+                     f"(tau / sigma_n {ratio0:.3g}), largest grip {best['grip']:.2f} (interface shear at {normal} Pa)")
 
 
 def main(argv=None):

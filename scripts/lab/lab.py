@@ -316,12 +316,29 @@ def gauge_series(out, height):
     return np.array(steps), np.array(eps_ax), np.array(eps_lat)
 
 
-def plot_curve(path, strain, stress, title, gauges=None, gauge_stress=None):
-    """Stress-strain plot: against platen travel, and against the gauges when known."""
+def figure(ncols=1, figsize=(6, 4)):
+    """A figure (matplotlib, no display) with ncols axes side by side."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6, 4))
+    return plt.subplots(1, ncols, figsize=figsize)
+
+
+def save_figure(fig, axs, path, legend=True):
+    """A grid (and a legend) on every axis, then the PNG; closes the figure."""
+    import matplotlib.pyplot as plt
+    for a in np.atleast_1d(axs):
+        a.grid(True, alpha=0.3)
+        if legend:
+            a.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def plot_curve(path, strain, stress, title, gauges=None, gauge_stress=None):
+    """Stress-strain plot: against platen travel, and against the gauges when known."""
+    fig, ax = figure()
     ax.plot(strain * 1e3, stress / 1e6, "k-", label="platen travel")
     if gauges is not None:
         ax.plot(gauges[0] * 1e3, gauge_stress / 1e6, "r-", label="axial gauge")
@@ -329,11 +346,7 @@ def plot_curve(path, strain, stress, title, gauges=None, gauge_stress=None):
     ax.set_xlabel("strain [1e-3] (lateral: extension negative)")
     ax.set_ylabel("stress [MPa]")
     ax.set_title(title)
-    ax.grid(True, alpha=0.3)
-    ax.legend()
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, ax, path)
 
 
 def save_curve(path, cols, names):
@@ -470,28 +483,26 @@ def parse_args(argv=None):
             raise ValueError
     except ValueError:
         p.error(f"--shift: '{a.shift}' is not two numbers dx,dy [m]")
-    if a.test == "triaxial":
+
+    def stresses(option, text, what, example):
         try:
-            a.confinement = [float(v) for v in (a.confinement or "").split(",") if v.strip()]
+            values = [float(v) for v in (text or "").split(",") if v.strip()]
         except ValueError:
-            p.error(f"--confinement: '{a.confinement}' is not a list of stresses [Pa] (e.g. 2e6,5e6)")
-        if not a.confinement or any(not v > 0 for v in a.confinement):
-            p.error("--confinement: give one or more confining stresses > 0 [Pa] (e.g. 2e6,5e6)")
-    elif a.confinement is not None:
-        p.error(f"--confinement is for the triaxial test, not {a.test}")
+            p.error(f"--{option}: '{text}' is not a list of stresses [Pa] (e.g. {example})")
+        if not values or any(not v > 0 for v in values):
+            p.error(f"--{option}: give one or more {what} stresses > 0 [Pa] (e.g. {example})")
+        return values
+    for option, test, what, example in (("confinement", "triaxial", "confining", "2e6,5e6"),
+                                        ("normal", "shear", "normal", "5e3,20e3")):
+        if a.test == test:
+            setattr(a, option, stresses(option, getattr(a, option), what, example))
+        elif getattr(a, option) is not None:
+            p.error(f"--{option} is for the {test} test, not {a.test}")
     if a.test == "shear":
-        try:
-            a.normal = [float(v) for v in (a.normal or "").split(",") if v.strip()]
-        except ValueError:
-            p.error(f"--normal: '{a.normal}' is not a list of stresses [Pa] (e.g. 5e3,20e3)")
-        if not a.normal or any(not v > 0 for v in a.normal):
-            p.error("--normal: give one or more normal stresses > 0 [Pa] (e.g. 5e3,20e3)")
         if not a.slip > 0:
             p.error(f"--slip: {a.slip:g} m; must be > 0 (e.g. 0.002)")
         if not a.interface_friction >= 0:
             p.error(f"--interface-friction: {a.interface_friction:g}; must be >= 0")
-    elif a.normal is not None:
-        p.error(f"--normal is for the shear test, not {a.test}")
     if a.strain is None and a.test in ("ucs", "brazilian"):
         a.strain = 0.004 if a.test == "ucs" else 0.003
     return a

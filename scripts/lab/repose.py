@@ -107,10 +107,7 @@ def flank_angles(xb, h, floor):
 
 
 def plot(path, xb, h, floor, fits, angle):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 3.5))
+    fig, ax = lab.figure(1, (7, 3.5))
     ax.plot(xb * 1e3, (h - floor) * 1e3, "k.-", label="surface (top of highest grain)")
     for f in fits:
         if f is not None:
@@ -120,10 +117,7 @@ def plot(path, xb, h, floor, fits, angle):
     ax.set_ylabel("height [mm]")
     ax.set_aspect("equal")
     ax.set_title(f"angle of repose {angle:.1f} deg (red: fitted flanks)")
-    ax.grid(True, alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    lab.save_figure(fig, ax, path, legend=False)
 
 
 def repose_test(args, rock, mats, bonds, bed):

@@ -162,10 +162,7 @@ def fit_envelope(sigma, tau):
 
 
 def plot(path, runs, fit):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, axs = plt.subplots(1, 2, figsize=(10, 4))
+    fig, axs = lab.figure(2, (10, 4))
     for r in runs:
         c = r["curve"]
         axs[0].plot(c["slip"] * 1e3, c["tau"] / 1e3, label=f"sigma_n {r['sigma_n_target'] / 1e3:g} kPa")
@@ -182,12 +179,7 @@ def plot(path, runs, fit):
     axs[1].set_xlabel("normal stress [kPa]")
     axs[1].set_ylabel("shear stress [kPa]")
     axs[1].set_title(title)
-    for a in axs:
-        a.grid(True, alpha=0.3)
-        a.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    lab.save_figure(fig, axs, path)
 
 
 def shear_test(args, grain, mats, bonds, bed):

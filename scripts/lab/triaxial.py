@@ -197,10 +197,7 @@ def mohr_coulomb(sigma3, sigma1):
 
 
 def plot(path, runs, fit):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, axs = plt.subplots(1, 3, figsize=(13, 4))
+    fig, axs = lab.figure(3, (13, 4))
     for r in runs:
         c = r["curve"]
         label = f"sigma3 {r['sigma3_target'] / 1e6:g} MPa"
@@ -221,12 +218,7 @@ def plot(path, runs, fit):
     axs[2].set_xlabel("sigma3 [MPa]")
     axs[2].set_ylabel("sigma1 at peak [MPa]")
     axs[2].set_title(title)
-    for a in axs:
-        a.grid(True, alpha=0.3)
-        a.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    lab.save_figure(fig, axs, path)
 
 
 def triaxial_test(args, rock, mats, bonds, bed):

@@ -2,10 +2,14 @@
 the grains' DMT surface energy calibrated to a macroscopic cohesion) against Miedema's
 equilibrium of a c-phi layer (../shared/PHYSICS.md section 4) with the cohesion and
 friction angle the virtual lab measured, and against the flow-type estimate
-2 tan(alpha/2) tau_c h_i w (phi = delta = 0)."""
+2 tan(alpha/2) tau_c h_i w (phi = delta = 0); and the same cut with the blade's adhesion
+calibrated by the interface shear (cases/materials/clay_chen_adhesive.yaml) against the
+equilibrium with that adhesion A = a h_b w / sin(alpha)."""
 import math
 import os
 import re
+
+import yaml
 
 import cut_runs
 import miedema
@@ -14,6 +18,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 DECK = os.path.join(ROOT, "cases", "clay_blade", "cohesive.yaml")
 MATERIAL = os.path.join(ROOT, "cases", "materials", "clay_chen_cohesive.yaml")
+ADHESIVE = os.path.join(ROOT, "cases", "materials", "clay_chen_adhesive.yaml")
 # clay_blade geometry (case.yaml): 51.5 deg blade, edge 5 mm below the settled surface,
 # period 11.8 mm across the blade, external friction 0.364 (20 deg), bed porosity 0.40.
 ALPHA, DELTA = 51.5, math.degrees(math.atan(0.364))
@@ -32,14 +37,24 @@ def lab_values(path=MATERIAL):
     return float(m.group(1)), float(m.group(2))
 
 
-def runs(a, size, load):
-    """The cohesive cut (full size only: at CI size there are no clay rows); with --reuse
-    the run already in RUNS/clay_blade/cohesive. Its means, and the peak of -F_x."""
-    if size != "full":
-        return None
-    run = os.path.join(a.runs, "clay_blade", "cohesive")
+def adhesion_values(path=ADHESIVE):
+    """The adhesion [Pa] calibrate.py measured (first line) and the wall surface energy
+    [J/m^2] that gives it."""
+    with open(path) as f:
+        first = f.readline()
+        doc = yaml.safe_load(f)
+    m = re.search(r"adhesion ([0-9.e+-]+) Pa", first)
+    if not m:
+        raise RuntimeError(f"{path}: no 'adhesion ... Pa' in its first line")
+    return float(m.group(1)), float(next(iter(doc["materials"].values()))["wall_surface_energy"])
+
+
+def one_run(a, name, sets):
+    """RUNS/clay_blade/<name> (with --reuse the run already there): its means and the
+    rows' scatter of -F_x over the second half of the travel."""
+    run = os.path.join(a.runs, "clay_blade", name)
     if not (a.reuse and os.path.exists(os.path.join(run, "series.csv"))):
-        cut_runs.run(DECK, run, {}, a.np)
+        cut_runs.run(DECK, run, sets, a.np)
     s = cut_runs.cut_summary(run)
     rows = cut_runs.series_rows(run)
     late = [-float(r["blade_fx"]) for r in rows if abs(float(r["blade_dx"])) > 0.5 * s["travel"]]
@@ -47,10 +62,21 @@ def runs(a, size, load):
     return s
 
 
-def rows(table, s, ci):
-    if ci or s is None:
+def runs(a, size, load):
+    """The cohesive cut and the one with the calibrated blade adhesion (full size only:
+    at CI size there are no clay rows)."""
+    if size != "full":
+        return None
+    _, gamma_w = adhesion_values()
+    return {"cohesive": one_run(a, "cohesive", {}),
+            "adhesive": one_run(a, "adhesive", {"materials.clay.wall_surface_energy": repr(gamma_w)})}
+
+
+def rows(table, runs, ci):
+    if ci or runs is None:
         return
     c, phi = lab_values()
+    s = runs["cohesive"]
     fh = miedema.cohesive(ALPHA, phi, DELTA, H_I, BLADE_HEIGHT, WIDTH, c, rho_b=RHO_B)[0]
     flow = miedema.flow_type(ALPHA, c, H_I, WIDTH)
     what = f"c {c / 1e3:.1f} kPa, phi {phi:.1f} deg (lab), delta {DELTA:.0f} deg"
@@ -61,3 +87,15 @@ def rows(table, s, ci):
     table.add("clay_blade (cohesive)", "the same vs the flow-type estimate 2 tan(alpha/2) c h_i w (phi = delta = 0)",
               f"{s['fx']:.3f} N", f"{flow:.3f} N", f"{100 * (s['fx'] / flow - 1):+.0f}%",
               "reported (friction left out)", False)
+    ad, _ = adhesion_values()
+    s = runs["adhesive"]
+    fh = miedema.cohesive(ALPHA, phi, DELTA, H_I, BLADE_HEIGHT, WIDTH, c, a=ad, rho_b=RHO_B)[0]
+    err = s["fx"] / fh - 1.0
+    table.add("clay_blade (adhesive)", f"the same with the blade's adhesion: vs the c-phi-a equilibrium, {what}, "
+              f"a {ad / 1e3:.2f} kPa (interface shear)",
+              f"{s['fx']:.3f} N (rows scatter {s['fx_sd']:.3f} N)", f"{fh:.3f} N", f"{100 * err:+.0f}%",
+              ("pass" if abs(err) <= TOL else "FAIL") + " (30%)", False)
+    f0 = runs["cohesive"]["fx"]
+    fh0 = miedema.cohesive(ALPHA, phi, DELTA, H_I, BLADE_HEIGHT, WIDTH, c, rho_b=RHO_B)[0]
+    table.add("clay_blade (adhesive)", "what the adhesion adds: F_h(a) / F_h(0)", f"{s['fx'] / f0:.2f}",
+              f"{fh / fh0:.2f}", f"{100 * ((s['fx'] / f0) / (fh / fh0) - 1):+.0f}%", "reported", False)
