@@ -25,7 +25,7 @@ struct HertzMindlin {
   static constexpr const char* kReferenceTimeName = "Rayleigh time";
   /// A DMT pull-off presses grains into each other far deeper than any load of a cohesionless
   /// bed: the Hertz stiffness there, not the Rayleigh time, limits the step. The packing's
-  /// deepest contacts carry about this many pull-offs (doc/physics.md "Time step"; the
+  /// deepest contacts carry about this many pull-offs (doc/physics.md "Critical time step"; the
   /// settled clay layer of `lab.py shear` under 5 kPa: 5.2, overlap 0.085 r).
   static constexpr double kCohesiveLoadFactor = 5.0;
   /// Fractions of the cohesive contact time, as the linear law's of its sqrt(m/k): the clay
