@@ -5,8 +5,10 @@ add_test(NAME lab_sandstone_ucs_bts
           ${PROJECT_SOURCE_DIR}/cases/materials/sandstone_alvarez_grima.yaml
           ${PROJECT_SOURCE_DIR}/cases/lab/targets/sandstone_alvarez_grima.yaml
           ${CMAKE_BINARY_DIR}/tests/lab_runs/sandstone $<TARGET_FILE:kerf>)
+# Six lab runs: 375 s on an idle but slower day of this machine (2026-12-19), so the
+# timeout leaves room above that rather than at it.
 set_tests_properties(lab_sandstone_ucs_bts PROPERTIES LABELS verification
-  ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 480)
+  ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 900)
 
 # Calibration targets no material can have are refused (exit 2) before any lab run.
 file(GLOB bad_targets CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_targets/*.yaml)
