@@ -173,7 +173,7 @@ def check_adhesion_targets(t, path):
             raise TargetError(f"{path}: normal: {v:g} Pa is out of range: must be > 0")
     if len(t.get("normal", ADHESION_NORMAL)) < 2:
         raise TargetError(f"{path}: normal: give two or more normal stresses (the line a + sigma_n tan delta)")
-    if not t.get("interface_friction", 0.364) >= 0:
+    if not t.get("interface_friction", shear.INTERFACE_FRICTION) >= 0:
         raise TargetError(f"{path}: interface_friction: {t['interface_friction']:g} is out of range: must be >= 0")
 
 
@@ -316,14 +316,18 @@ def with_grain_value(base_doc, key, value):
     return doc
 
 
-def measure_triaxial(t, doc, work, speed, default_confinement):
-    """Triaxial Mohr-Coulomb fit of a material document: friction angle, cohesion, seconds."""
+def lab_on_doc(test, doc, work, options):
+    """lab.py `test` on a material document (written to work/material.yaml), into work/test."""
     os.makedirs(work, exist_ok=True)
     mat = os.path.join(work, "material.yaml")
     lab.write_yaml(doc, mat)
+    return lab.main([test, mat, "--out", os.path.join(work, test), *options])
+
+
+def measure_triaxial(t, doc, work, speed, default_confinement):
+    """Triaxial Mohr-Coulomb fit of a material document: friction angle, cohesion, seconds."""
     conf = ",".join(f"{v:g}" for v in t.get("confinement", default_confinement))
-    res = lab.main(["triaxial", mat, "--out", os.path.join(work, "triaxial"), "--confinement", conf,
-                    "--speed", str(speed)])
+    res = lab_on_doc("triaxial", doc, work, ["--confinement", conf, "--speed", str(speed)])
     return res["fit"]["friction_angle"], res["fit"]["cohesion"], res["wall_seconds"]
 
 
@@ -465,12 +469,10 @@ def calibrate_clay(t, a):
 
 def run_shear(t, a, doc, work):
     """lab.py shear of a material document at the target's normal stresses."""
-    os.makedirs(work, exist_ok=True)
-    mat = os.path.join(work, "material.yaml")
-    lab.write_yaml(doc, mat)
     normal = ",".join(f"{v:g}" for v in t.get("normal", ADHESION_NORMAL))
-    return lab.main(["shear", mat, "--out", os.path.join(work, "shear"), "--normal", normal,
-                     "--interface-friction", str(t.get("interface_friction", 0.364)), "--speed", str(a.speed)])
+    friction = t.get("interface_friction", shear.INTERFACE_FRICTION)
+    return lab_on_doc("shear", doc, work, ["--normal", normal, "--interface-friction", str(friction),
+                                           "--speed", str(a.speed)])
 
 
 def shear_measurer(t, a, reference):

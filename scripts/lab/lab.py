@@ -457,6 +457,7 @@ def report(res):
 
 
 def parse_args(argv=None):
+    import shear  # imports lab itself: only once lab is loaded
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("test", choices=["ucs", "brazilian", "triaxial", "repose", "shear"])
     p.add_argument("material", help="YAML with materials: (rock or sand first) and, for rock, bonds:")
@@ -470,8 +471,9 @@ def parse_args(argv=None):
     p.add_argument("--normal", default=None,
                    help="shear: normal stresses on the plate [Pa], comma-separated (2+ for adhesion and delta)")
     p.add_argument("--slip", type=float, default=0.002, help="shear: plate travel [m]")
-    p.add_argument("--interface-friction", type=float, default=0.364,
-                   help="shear: friction coefficient of the plate (steel; 0.364 = tan 20 deg)")
+    p.add_argument("--interface-friction", type=float, default=shear.INTERFACE_FRICTION,
+                   help=f"shear: friction coefficient of the plate (steel; default {shear.INTERFACE_FRICTION:g} = "
+                        "tan 20 deg)")
     p.add_argument("--bed", default=DEFAULT_BED, help="settled bed CSV to cut the specimen from")
     p.add_argument("--kerf", default=os.environ.get("KERF", DEFAULT_KERF))
     p.add_argument("--shift", default="0,0",

@@ -43,6 +43,7 @@ SERVO_MAX_SPEED = 0.05    # [m/s], the platen's fastest approach
 SLIDING = 0.5             # the sliding value: mean over this last fraction of the slip
 GRIP_SLIDES = 0.5         # grip below this: the plate slides under the layer
 PLATEN = dict(lab.STEEL, friction=1.0)
+INTERFACE_FRICTION = 0.364  # the plate's default: tan 20 deg, clay_blade's steel
 
 
 def cut_layer(bed, shift):
