@@ -4,11 +4,17 @@ equilibrium of a c-phi layer (../shared/PHYSICS.md section 4) with the cohesion 
 friction angle the virtual lab measured, and against the flow-type estimate
 2 tan(alpha/2) tau_c h_i w (phi = delta = 0); and the same cut with the blade's adhesion
 calibrated by the interface shear (cases/materials/clay_chen_adhesive.yaml) against the
-equilibrium with that adhesion A = a h_b w / sin(alpha)."""
+equilibrium with that adhesion A = a h_b w / sin(alpha), and against the equilibrium of a
+face that does not slip (the clay shears beside it: delta = phi, a = c). Which of the two
+the cut is near is told by the face slip: how fast the grains touching the blade slide
+up its face, against the grains a few diameters out, at the end of the cut."""
+import glob
 import math
 import os
 import re
 
+import h5py
+import numpy as np
 import yaml
 
 import cut_runs
@@ -19,11 +25,14 @@ ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 DECK = os.path.join(ROOT, "cases", "clay_blade", "cohesive.yaml")
 MATERIAL = os.path.join(ROOT, "cases", "materials", "clay_chen_cohesive.yaml")
 ADHESIVE = os.path.join(ROOT, "cases", "materials", "clay_chen_adhesive.yaml")
-# clay_blade geometry (case.yaml): 51.5 deg blade, edge 5 mm below the settled surface,
-# period 11.8 mm across the blade, external friction 0.364 (20 deg), bed porosity 0.40.
+# clay_blade geometry (case.yaml): 51.5 deg blade 11.6 mm up its face (the deck's `height`),
+# edge 5 mm below the settled surface, period 11.8 mm across the blade, external friction
+# 0.364 (20 deg), bed porosity 0.40. Miedema's h_b is the blade's vertical height.
 ALPHA, DELTA = 51.5, math.degrees(math.atan(0.364))
-H_I, WIDTH, BLADE_HEIGHT, RHO_B = 0.005, 0.0118, 0.0116, 2650 * 0.60
+H_I, WIDTH, RHO_B = 0.005, 0.0118, 2650 * 0.60
+BLADE_HEIGHT = 0.0116 * math.sin(math.radians(ALPHA))
 TOL = 0.3  # VALIDATION.md case 18
+EDGE_X0, EDGE_Z, SPEED = -0.002, 0.0052, 0.2  # the blade's edge at t = 0 and its speed (case.yaml)
 
 
 def lab_values(path=MATERIAL):
@@ -59,7 +68,27 @@ def one_run(a, name, sets):
     rows = cut_runs.series_rows(run)
     late = [-float(r["blade_fx"]) for r in rows if abs(float(r["blade_dx"])) > 0.5 * s["travel"]]
     s["fx_sd"] = (sum((f - s["fx"]) ** 2 for f in late) / (len(late) - 1)) ** 0.5
+    s["face_slip"], s["chip_slip"] = face_slip(run)
     return s
+
+
+def face_slip(run):
+    """Median speeds [m/s] up the blade's face, relative to the blade, of the grains touching
+    it and of the grains 1.5-3.5 mm in front of it (between 1 and 9 mm up the face), in
+    the run's last checkpoint."""
+    f = h5py.File(sorted(glob.glob(os.path.join(run, "checkpoint", "ckpt_*.h5")))[-1], "r")
+    keys = f["history/surfaces/keys"][:]
+    names = [w["name"] for w in yaml.safe_load(f.attrs["deck_yaml"])["walls"]]
+    gid, x, v = f["particles/gid"][:], f["particles/x"][:], f["particles/v"][:]
+    where = {g: i for i, g in enumerate(gid)}
+    # Surfaces are numbered walls first, then tools: the blade is the one after the walls.
+    touching = np.array([where[g] for g in keys[keys[:, 1] == len(names), 0]])
+    a = math.radians(ALPHA)
+    up, out = np.array([-math.cos(a), 0.0, math.sin(a)]), np.array([math.sin(a), 0.0, math.cos(a)])
+    rel = (v - np.array([SPEED, 0.0, 0.0])) @ up
+    d = x - np.array([EDGE_X0 + SPEED * float(f.attrs["time"]), 0.0, EDGE_Z])
+    near = (d @ out > 1.5e-3) & (d @ out < 3.5e-3) & (d @ up > 1e-3) & (d @ up < 9e-3)
+    return float(np.median(rel[touching])), float(np.median(rel[near]))
 
 
 def runs(a, size, load):
@@ -99,3 +128,12 @@ def rows(table, runs, ci):
     fh0 = miedema.cohesive(ALPHA, phi, DELTA, H_I, BLADE_HEIGHT, WIDTH, c, rho_b=RHO_B)[0]
     table.add("clay_blade (adhesive)", "what the adhesion adds: F_h(a) / F_h(0)", f"{s['fx'] / f0:.2f}",
               f"{fh / fh0:.2f}", f"{100 * ((s['fx'] / f0) / (fh / fh0) - 1):+.0f}%", "reported", False)
+    stuck = miedema.cohesive(ALPHA, phi, phi, H_I, BLADE_HEIGHT, WIDTH, c, a=c, rho_b=RHO_B)[0]
+    table.add("clay_blade (adhesive)", "the same vs the equilibrium of a face that does not slip (the clay shears "
+              "beside it: delta = phi, a = c)", f"{s['fx']:.3f} N", f"{stuck:.3f} N",
+              f"{100 * (s['fx'] / stuck - 1):+.0f}%", "reported (upper bound)", False)
+    for name in ("cohesive", "adhesive"):
+        r = runs[name]
+        table.add(f"clay_blade ({name})", "face slip at the end: median speed up the face of the grains touching "
+                  "the blade / of the grains 1.5-3.5 mm in front of it",
+                  f"{r['face_slip']:.3f} / {r['chip_slip']:.3f} m/s", "-", "-", "reported", False)
