@@ -42,6 +42,7 @@ struct Culprit {
   double value = -1.0;
   std::int64_t gid = -1;
   std::int64_t other = -1;
+  double overlap = 0.0;  ///< overlap / radius of the contact that tripped the contact-step guard
   double x[3] = {0, 0, 0};
   double v[3] = {0, 0, 0};
 };
@@ -143,14 +144,16 @@ StepFlags Engine::step(bool want_progress) {
   }
 
   // One reduction per step carries the rebuild criterion, the guards and the progress wish.
-  double red[5] = {max_d2, max_v2, nan_found ? 1.0 : 0.0, last_overlap_ratio_, want_progress ? 1.0 : 0.0};
+  double red[6] = {
+      max_d2,          max_v2, nan_found ? 1.0 : 0.0, last_overlap_ratio_, want_progress ? 1.0 : 0.0,
+      last_step_omega_};
   {
     ScopedPhase ph(timers_, Phase::Comm);
-    MPI_Allreduce(MPI_IN_PLACE, red, 5, MPI_DOUBLE, MPI_MAX, s.comm.raw());
+    MPI_Allreduce(MPI_IN_PLACE, red, 6, MPI_DOUBLE, MPI_MAX, s.comm.raw());
   }
   flags.progress = red[4] > 0.0;
   flags.max_speed = std::sqrt(red[1]);
-  check_guards(red[1], red[2] > 0.0, red[3]);
+  check_guards(red[1], red[2] > 0.0, red[3], red[5]);
 
   const double half_skin = 0.5 * s.skin;
   const bool due = red[0] > half_skin * half_skin || max_tool_shift(s) > half_skin;
@@ -184,11 +187,35 @@ StepFlags Engine::step(bool want_progress) {
   return flags;
 }
 
-void Engine::check_guards(double max_v2, bool nan_found, double overlap_ratio) {
+double Engine::contact_step() const {
+  const double mine[4] = {pair_stats_.max_overlap_ratio, pair_stats_.step_omega,
+                          surface_stats_.max_overlap_ratio, surface_stats_.step_omega};
+  std::vector<std::byte> bytes(sizeof(mine));
+  std::memcpy(bytes.data(), mine, sizeof(mine));
+  const auto all = sim_.comm.all_gather(bytes);
+  double best[4] = {0.0, 0.0, 0.0, 0.0};
+  for (std::size_t off = 0; off + sizeof(mine) <= all.size(); off += sizeof(mine)) {
+    double r[4];
+    std::memcpy(r, all.data() + off, sizeof(r));
+    // A pair across a rank boundary is evaluated on both ranks, with the same value.
+    for (int k = 0; k < 4; k += 2)
+      if (r[k] > best[k] || (r[k] == best[k] && r[k + 1] > best[k + 1])) {
+        best[k] = r[k];
+        best[k + 1] = r[k + 1];
+      }
+  }
+  return std::max(best[1], best[3]);
+}
+
+void Engine::check_guards(double max_v2, bool nan_found, double overlap_ratio, double step_omega) {
   Simulation& s = sim_;
   const bool speed = max_v2 > s.guards.max_speed * s.guards.max_speed;
   const bool overlap = overlap_ratio > s.guards.max_overlap;
-  if (!nan_found && !speed && !overlap) return;
+  // step_omega bounds the deepest contacts' value from above; only past the limit is the
+  // exact (gathered) value needed. Every rank holds the same step_omega, so all gather.
+  if (step_omega > s.guards.max_contact_step) step_omega = contact_step();
+  const bool stiff = step_omega > s.guards.max_contact_step;
+  if (!nan_found && !speed && !overlap && !stiff) return;
   const auto& p = s.particles;
   Culprit mine;
   std::string what;
@@ -212,7 +239,7 @@ void Engine::check_guards(double max_v2, bool nan_found, double overlap_ratio) {
         std::memcpy(mine.v, p.v[i].data(), sizeof(mine.v));
       }
     }
-  } else {
+  } else if (overlap) {
     if (last_overlap_ratio_ == overlap_ratio) {
       mine.value = overlap_ratio;
       if (pair_stats_.max_overlap_ratio >= surface_stats_.max_overlap_ratio) {
@@ -223,6 +250,16 @@ void Engine::check_guards(double max_v2, bool nan_found, double overlap_ratio) {
         mine.other = -2 - surface_stats_.worst_surface;
       }
     }
+  } else if (pair_stats_.step_omega == step_omega) {
+    mine.value = step_omega;
+    mine.gid = pair_stats_.worst_a;
+    mine.other = pair_stats_.worst_b;
+    mine.overlap = pair_stats_.max_overlap_ratio;
+  } else if (surface_stats_.step_omega == step_omega) {
+    mine.value = step_omega;
+    mine.gid = surface_stats_.worst_gid;
+    mine.other = -2 - surface_stats_.worst_surface;
+    mine.overlap = surface_stats_.max_overlap_ratio;
   }
   const Culprit c = worst_of(s.comm, mine);
   std::ostringstream msg;
@@ -237,13 +274,23 @@ void Engine::check_guards(double max_v2, bool nan_found, double overlap_ratio) {
         << " m/s, above guards.max_speed = " << s.guards.max_speed << " m/s (energy blow-up; dt is "
         << s.time_step.fraction << " of the " << s.time_step.reference_name << ")";
   } else {
-    msg << "overlap / radius reached " << c.value << " (limit guards.max_overlap = " << s.guards.max_overlap
-        << ") between particle " << c.gid << " and ";
-    if (c.other >= 0)
-      msg << "particle " << c.other;
-    else
-      msg << "surface '" << s.surfaces[static_cast<std::size_t>(-2 - c.other)]->name() << "'";
-    msg << ": the contact is too soft for the load, or a tool moves too fast into the bed";
+    auto partner = [&]() -> std::string {
+      if (c.other >= 0) return "particle " + std::to_string(c.other);
+      return "surface '" + s.surfaces[static_cast<std::size_t>(-2 - c.other)]->name() + "'";
+    };
+    if (overlap) {
+      msg << "overlap / radius reached " << c.value << " (limit guards.max_overlap = " << s.guards.max_overlap
+          << ") between particle " << c.gid << " and " << partner()
+          << ": the contact is too soft for the load, or a tool moves too fast into the bed";
+    } else {
+      msg << "dt sqrt(k_n / m*) reached " << c.value
+          << " (limit guards.max_contact_step = " << s.guards.max_contact_step
+          << ") at the contact of particle " << c.gid << " and " << partner()
+          << ", pressed to overlap / radius " << c.overlap << ": dt (" << s.time_step.fraction << " of the "
+          << s.time_step.reference_name
+          << ") is too long for that contact's stiffness at that overlap; lower time.dt_fraction, or find "
+             "what presses the contact so hard";
+    }
   }
   throw GuardError(msg.str());
 }
@@ -373,6 +420,7 @@ void Engine::compute_forces(bool advance) {
     });
   }
   last_overlap_ratio_ = std::max(pair_stats_.max_overlap_ratio, surface_stats_.max_overlap_ratio);
+  last_step_omega_ = std::max(pair_stats_.step_omega, surface_stats_.step_omega);
   if (s.fluid.mode == FluidMode::Off) return;
   ScopedPhase ph(timers_, Phase::Fluid);
   if (s.fluid.mode == FluidMode::Darcy) {

@@ -39,6 +39,11 @@ class Engine {
   const PhaseTimers& timers() const { return timers_; }
   const PairForceStats& pair_stats() const { return pair_stats_; }
   const SurfaceForceStats& surface_stats() const { return surface_stats_; }
+  /// dt sqrt(k_n / m*) at the deepest particle-particle contact of all ranks and at the
+  /// deepest particle-surface contact, the larger of the two (collective). Each rank's
+  /// deepest contacts are gathered and the deepest taken, so the value does not depend
+  /// on the decomposition; the per-rank maximum the step reduces is only its upper bound.
+  double contact_step() const;
   std::int64_t migrated() const { return migrated_; }
   std::int64_t repartitions() const { return repartitions_; }
   /// max/mean over ranks of the owned particle count (collective).
@@ -70,7 +75,7 @@ class Engine {
   void exchange_pore_water();
   void apply_due_maintenance();
   void maybe_rebalance();
-  void check_guards(double max_v2, bool nan_found, double overlap_ratio);
+  void check_guards(double max_v2, bool nan_found, double overlap_ratio, double step_omega);
   void accumulate_surface_sums();
 
   Simulation& sim_;
@@ -83,6 +88,7 @@ class Engine {
   std::int64_t last_balance_step_ = 0;
   double compute_at_last_balance_ = 0.0;
   double last_overlap_ratio_ = 0.0;
+  double last_step_omega_ = 0.0;  ///< dt sqrt(k_n / m*) at the deepest contacts
   double drag_rate_ = 0.0;
 };
 

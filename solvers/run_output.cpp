@@ -40,9 +40,9 @@ RunOutput::RunOutput(Simulation& sim, Engine& engine, const std::filesystem::pat
 }
 
 std::vector<std::string> RunOutput::series_columns() const {
-  std::vector<std::string> c = {"step",           "time",     "particles",        "removed",
-                                "kinetic_energy", "contacts", "surface_contacts", "max_overlap",
-                                "max_speed",      "rebuilds"};
+  std::vector<std::string> c = {"step",           "time",      "particles",        "removed",
+                                "kinetic_energy", "contacts",  "surface_contacts", "max_overlap",
+                                "contact_step",   "max_speed", "rebuilds"};
   for (const auto& s : sim_.surfaces) {
     const std::string& n = s->name();
     if (s->is_tool() || s->servo_held())
@@ -96,6 +96,7 @@ void RunOutput::write_series_row() {
   double overlap =
       std::max(engine_.pair_stats().max_overlap_ratio, engine_.surface_stats().max_overlap_ratio);
   overlap = sim_.comm.max(overlap);
+  const double contact_step = engine_.contact_step();
   // The fastest grain at this step (Chen et al. compare its speed dry and wet).
   double v2 = 0.0;
   for (std::size_t i = 0; i < p.n_owned(); ++i) v2 = std::max(v2, p.v[i].squaredNorm());
@@ -108,6 +109,7 @@ void RunOutput::write_series_row() {
                              buf[1],
                              buf[2],
                              overlap,
+                             contact_step,
                              max_speed,
                              static_cast<double>(sim_.rebuilds)};
   const bool darcy = sim_.fluid.mode == FluidMode::Darcy;

@@ -311,6 +311,7 @@ void configure_simulation(const Deck& deck, const Comm& comm, Simulation& sim) {
   sim.guards.max_overlap = guards.real("max_overlap");
   sim.guards.initial_overlap = guards.real("initial_overlap");
   sim.guards.max_speed = guards.real("max_speed");
+  sim.guards.max_contact_step = guards.real("max_contact_step");
 
   const DeckView par = root.sub("parallel");
   sim.balance.block_bins = static_cast<int>(par.integer("block_bins"));

@@ -560,6 +560,14 @@ void declare_guards(Section& root) {
       .default_("0")
       .non_negative()
       .doc_("largest particle speed; 0 = 20 x max(1 m/s, tool speeds, sqrt(2 g H))");
+  g.param("max_contact_step", Type::Real)
+      .unit_("-")
+      .default_("0.7")
+      .positive()
+      .max_(2.0)
+      .doc_(
+          "largest dt sqrt(k_n / m*) at the deepest particle and surface contacts (one contact's "
+          "explicit limit is 2)");
 }
 
 void declare_parallel(Section& root) {

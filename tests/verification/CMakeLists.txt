@@ -122,3 +122,7 @@ kerf_gtest(test_servo SOURCES test_servo.cpp DEPENDS kerf_engine LABEL verificat
 
 # Tool wear: K m g v t off the triangles under a resting sphere's path, none without sliding.
 kerf_gtest(test_tool_wear SOURCES test_tool_wear.cpp DEPENDS kerf_engine LABEL verification MPI_MAIN TIMEOUT 120)
+
+# The contact-step guard: dt sqrt(k_n / m*) at the deepest contacts against the analytic
+# value, and a Hertz contact pressed past guards.max_contact_step stops the run.
+kerf_gtest(test_contact_step_guard SOURCES test_contact_step_guard.cpp DEPENDS kerf_engine LABEL verification MPI_MAIN TIMEOUT 120)

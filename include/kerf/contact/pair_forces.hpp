@@ -28,6 +28,9 @@ struct PairForceStats {
   double contacts = 0.0;
   double max_overlap_ratio = 0.0;           ///< overlap / smaller radius
   std::int64_t worst_a = -1, worst_b = -1;  ///< gids of the pair with that ratio
+  /// dt sqrt(k_n / m*) of that contact, k_n the law's tangent stiffness at its overlap:
+  /// the step against the contact's own period (guards.max_contact_step).
+  double step_omega = 0.0;
 };
 
 namespace detail {
@@ -264,6 +267,11 @@ PairForceStats compute_pair_forces_with(ParticleStore& p, PairList& list, const 
   if (worst > 0.0) {
     stats.worst_a = p.gid[worst_i];
     stats.worst_b = p.gid[worst_j];
+    const double ri = rad[worst_i], rj = rad[worst_j];
+    const double m_eff = mass[worst_i] * mass[worst_j] / (mass[worst_i] + mass[worst_j]);
+    const double k_n = Law::normal_stiffness(table(mat[worst_i], mat[worst_j]), ri * rj / (ri + rj),
+                                             worst * std::min(ri, rj));
+    stats.step_omega = dt * std::sqrt(k_n / m_eff);
   }
   return stats;
 }

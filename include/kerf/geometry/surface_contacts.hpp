@@ -49,6 +49,8 @@ struct SurfaceForceStats {
   double max_overlap_ratio = 0.0;
   std::int64_t worst_gid = -1;
   int worst_surface = -1;
+  std::uint32_t worst_i = 0;  ///< owned index of that particle
+  double step_omega = 0.0;    ///< dt sqrt(k_n / m) of that contact (PairForceStats::step_omega)
 };
 
 /// Kinematics of owned particle i touching a surface along `normal` with `overlap`, the
@@ -99,6 +101,7 @@ inline void surface_contact(ParticleStore& p, std::uint32_t i, Surface& surf, co
     stats.max_overlap_ratio = ratio;
     stats.worst_gid = p.gid[i];
     stats.worst_surface = s;
+    stats.worst_i = i;
   }
 }
 
@@ -175,6 +178,7 @@ SurfaceForceStats compute_surface_forces_with(ParticleStore& p, SurfaceSet& surf
         stats.max_overlap_ratio = m.max_overlap_ratio;
         stats.worst_gid = m.worst_gid;
         stats.worst_surface = m.worst_surface;
+        stats.worst_i = m.worst_i;
       }
       continue;
     }
@@ -218,8 +222,16 @@ SurfaceForceStats compute_surface_forces_with(ParticleStore& p, SurfaceSet& surf
         stats.max_overlap_ratio = ratio;
         stats.worst_gid = p.gid[i];
         stats.worst_surface = static_cast<int>(s);
+        stats.worst_i = i;
       }
     }
+  }
+  if (stats.worst_surface >= 0) {
+    const std::uint32_t i = stats.worst_i;
+    const double r = p.radius[i];
+    const PairCoeffs& c =
+        table.surface(p.material[i], surfaces[static_cast<std::size_t>(stats.worst_surface)]->material());
+    stats.step_omega = dt * std::sqrt(Law::normal_stiffness(c, r, stats.max_overlap_ratio * r) / p.mass[i]);
   }
   return stats;
 }
