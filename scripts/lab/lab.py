@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""Virtual lab: UCS, Brazilian, triaxial, angle-of-repose and interface shear tests with kerf.
+"""Virtual lab: UCS, Brazilian, triaxial, angle-of-repose, interface and soil shear tests with kerf.
 
     lab.py ucs|brazilian MATERIAL.yaml --out DIR [--speed V] [--strain EPS] [--shift DX,DY]
     lab.py triaxial MATERIAL.yaml --confinement S3[,S3,...] --out DIR [--speed V] [--strain EPS]
     lab.py repose MATERIAL.yaml --out DIR
     lab.py shear MATERIAL.yaml --normal SN[,SN,...] --out DIR [--speed V] [--slip S]
+                 [--plate steel|soil] [--layer-height H]
 
 MATERIAL.yaml holds a `materials:` entry (the rock or sand, first key) and, for a rock, a
 `bonds:` block; both are copied verbatim into the generated deck. The specimen is cut from a settled dense bed
@@ -474,6 +475,11 @@ def parse_args(argv=None):
     p.add_argument("--interface-friction", type=float, default=shear.INTERFACE_FRICTION,
                    help=f"shear: friction coefficient of the plate (steel; default {shear.INTERFACE_FRICTION:g} = "
                         "tan 20 deg)")
+    p.add_argument("--plate", choices=["steel", "soil"], default="steel",
+                   help="shear: the bottom plate is steel (interface shear) or grips like the platen (the "
+                        "layer shears within itself)")
+    p.add_argument("--layer-height", type=float, default=None,
+                   help="shear: the layer's thickness [m] (default 0.006)")
     p.add_argument("--bed", default=DEFAULT_BED, help="settled bed CSV to cut the specimen from")
     p.add_argument("--kerf", default=os.environ.get("KERF", DEFAULT_KERF))
     p.add_argument("--shift", default="0,0",
@@ -505,6 +511,12 @@ def parse_args(argv=None):
             p.error(f"--slip: {a.slip:g} m; must be > 0 (e.g. 0.002)")
         if not a.interface_friction >= 0:
             p.error(f"--interface-friction: {a.interface_friction:g}; must be >= 0")
+        if a.layer_height is None:
+            a.layer_height = shear.LAYER["height"]
+        if not 0.002 <= a.layer_height <= 0.03:
+            p.error(f"--layer-height: {a.layer_height:g} m; must be between 0.002 and 0.03 m")
+    elif a.layer_height is not None or a.plate != "steel":
+        p.error(f"--layer-height and --plate are for the shear test, not {a.test}")
     if a.strain is None and a.test in ("ucs", "brazilian"):
         a.strain = 0.004 if a.test == "ucs" else 0.003
     return a

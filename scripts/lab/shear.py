@@ -1,11 +1,12 @@
-"""Interface shear for the virtual lab (`lab.py shear`): a clay or sand layer on a steel plate.
+"""Interface and soil shear for the virtual lab (`lab.py shear`): a clay or sand layer on a
+steel plate, or (--plate soil) sheared within itself.
 
 What a cutting model needs of the tool side is the soil's adhesion a and its external
 friction angle delta on steel (Miedema's clay and sand cutting equations). A lab measures
 them in an interface direct shear test; this is its DEM form:
 
 - the layer: grains cut from the bed, LAYER wide in x and y (the cell is periodic in both,
-  so no box wall jams grains against the plate) and LAYER["height"] thick;
+  so no box wall jams grains against the plate) and --layer-height thick (LAYER["height"]);
 - the plate: the bottom wall, material `interface` (steel with --interface-friction); the
   grains stick to it with their own `wall_surface_energy` (and `adhesion`), which is what
   the test measures and what `calibrate.py` sets for an adhesion target;
@@ -24,6 +25,13 @@ Where the layer is weaker than its interface the slip goes into the layer and th
 gives the layer's strength instead: `grip` says where it went (the lowest grains' mean
 x velocity over the plate's at the end; near 0: the plate slides under the layer; near 1:
 the grains ride with the plate).
+
+With --plate soil the plate grips like the platen, so the layer shears within itself
+(a direct simple shear of the periodic layer) and the fit is the soil's own envelope
+on horizontal planes, tau = c_h + sigma_n tan(phi_h). A triaxial's c and phi give the same
+line only if the horizontal plane is the failure plane; for a layer shearing at constant
+volume with principal stresses that rotate freely (Davis 1968) it is
+tau = c cos(phi) + sigma_n sin(phi) instead.
 """
 import glob
 import math
@@ -35,7 +43,7 @@ import numpy as np
 
 import lab
 
-LAYER = {"width": 0.010, "height": 0.006}
+LAYER = {"width": 0.010, "height": 0.006}  # the height is the default of --layer-height
 CONSOL_STEPS = 2000       # consolidation chunk
 CONSOL_MAX_STEPS = 40000  # the consolidation gives up (with a warning) after this
 TOL = 0.01                # the platen within 1% of sigma_n over the last quarter of a chunk
@@ -46,20 +54,20 @@ PLATEN = dict(lab.STEEL, friction=1.0)
 INTERFACE_FRICTION = 0.364  # the plate's default: tan 20 deg, clay_blade's steel
 
 
-def cut_layer(bed, shift):
-    """Grains of a LAYER-sized block at the specimen centre; the x and y faces are the
+def cut_layer(bed, shift, height):
+    """Grains of a block LAYER["width"] wide and `height` thick at the specimen centre; the x and y faces are the
     periodic cell's, so grains crossing them are dropped (a seam as loose as the bed's
     surface); the bottom and top are flattened for the plate and the platen."""
     c = lab.specimen_centre(bed, shift)
     r = bed[:, 3]
     half = 0.5 * LAYER["width"]
     keep = ((np.abs(bed[:, 0] - c[0]) <= half - r) & (np.abs(bed[:, 1] - c[1]) <= half - r)
-            & (np.abs(bed[:, 2] - c[2]) <= 0.5 * LAYER["height"]))
-    spec = lab.flatten_ends(bed[keep], c[2] - 0.5 * LAYER["height"], c[2] + 0.5 * LAYER["height"])
+            & (np.abs(bed[:, 2] - c[2]) <= 0.5 * height))
+    spec = lab.flatten_ends(bed[keep], c[2] - 0.5 * height, c[2] + 0.5 * height)
     return spec, c
 
 
-def make_deck(grain, mats, spec_file, spec, c, sigma_n, interface_friction, plate_speed):
+def make_deck(grain, mats, spec_file, spec, c, sigma_n, interface_friction, plate_speed, plate="steel"):
     half = 0.5 * LAYER["width"]
     zlo, zhi = lab.z_extent(spec)
     materials = dict(mats)
@@ -82,7 +90,8 @@ def make_deck(grain, mats, spec_file, spec, c, sigma_n, interface_friction, plat
         "particles": {"source": "file", "file": os.path.abspath(spec_file), "material": grain},
         "walls": [
             {"type": "plane", "name": "plate", "point": [0.0, 0.0, zlo], "normal": [0, 0, 1],
-             "material": "interface", "velocity": [float(plate_speed), 0.0, 0.0]},
+             "material": "interface" if plate == "steel" else "platen",
+             "velocity": [float(plate_speed), 0.0, 0.0]},
             {"type": "plane", "name": "platen", "point": [0.0, 0.0, zhi], "normal": [0, 0, -1],
              "material": "platen",
              "servo": {"stress": float(sigma_n), "area": area, "max_speed": SERVO_MAX_SPEED}},
@@ -117,7 +126,7 @@ def run_stress(args, grain, mats, spec, c, sigma_n, work):
     spec_file = os.path.join(work, "specimen.csv")
     lab.save_specimen(spec, spec_file)
     zlo, _ = lab.z_extent(spec)
-    deck = make_deck(grain, mats, spec_file, spec, c, sigma_n, args.interface_friction, 0.0)
+    deck = make_deck(grain, mats, spec_file, spec, c, sigma_n, args.interface_friction, 0.0, args.plate)
     dt = lab.probe_dt(args.kerf, deck, work)
     shear_steps = int(math.ceil(args.slip / args.speed / dt))
     deck["output"]["series_interval"] = max(1, (2 * CONSOL_STEPS + shear_steps) // lab.SERIES_ROWS)
@@ -162,7 +171,7 @@ def fit_envelope(sigma, tau):
     return {"adhesion": float(a), "friction_angle": math.degrees(math.atan(slope)), "tan_delta": float(slope)}
 
 
-def plot(path, runs, fit):
+def plot(path, runs, fit, plate="steel"):
     fig, axs = lab.figure(2, (10, 4))
     for r in runs:
         c = r["curve"]
@@ -176,7 +185,8 @@ def plot(path, runs, fit):
     if fit is not None:
         x = np.linspace(0.0, 1.1 * s.max(), 20)
         axs[1].plot(x / 1e3, (fit["adhesion"] + fit["tan_delta"] * x) / 1e3, "r-", label="fit")
-        title = f"a {fit['adhesion'] / 1e3:.3g} kPa, delta {fit['friction_angle']:.3g} deg"
+        title = (f"a {fit['adhesion'] / 1e3:.3g} kPa, delta {fit['friction_angle']:.3g} deg" if plate == "steel" else
+                 f"soil: c_h {fit['adhesion'] / 1e3:.3g} kPa, phi_h {fit['friction_angle']:.3g} deg")
     axs[1].set_xlabel("normal stress [kPa]")
     axs[1].set_ylabel("shear stress [kPa]")
     axs[1].set_title(title)
@@ -186,7 +196,7 @@ def plot(path, runs, fit):
 def shear_test(args, grain, mats, bonds, bed):
     if lab.bonded(bonds):
         raise SystemExit(f"{args.material}: the interface shear test is for granular materials (no bonds)")
-    spec, c = cut_layer(bed, args.shift)
+    spec, c = cut_layer(bed, args.shift, args.layer_height)
     runs = [run_stress(args, grain, mats, spec, c, s, os.path.join(args.out, f"n{k}_{s:g}"))
             for k, s in enumerate(args.normal)]
     cols = [np.column_stack([np.full(len(r["curve"]["tau"]), r["sigma_n_target"]), r["curve"]["slip"],
@@ -194,11 +204,12 @@ def shear_test(args, grain, mats, bonds, bed):
     np.savetxt(os.path.join(args.out, "curve.csv"), np.vstack(cols), delimiter=",", comments="",
                header="normal_stress_target,slip,tau,sigma_n")
     fit = fit_envelope([r["sigma_n"] for r in runs], [r["tau_sliding"] for r in runs]) if len(runs) >= 2 else None
-    plot(os.path.join(args.out, "curve.png"), runs, fit)
+    plot(os.path.join(args.out, "curve.png"), runs, fit, args.plate)
     for r in runs:
         del r["curve"]
     res = {"test": "shear", "runs": runs, "particles": runs[0]["particles"], "speed": args.speed,
-           "slip": args.slip, "interface_friction": args.interface_friction,
+           "slip": args.slip, "plate": args.plate, "layer_height": args.layer_height,
+           "interface_friction": args.interface_friction,
            "wall_surface_energy": float(mats[grain].get("wall_surface_energy", 0.0)),
            "wall_seconds": sum(r["wall_seconds"] for r in runs)}
     if fit is not None:
@@ -213,7 +224,11 @@ def report(res):
               f"{r['tau_peak'] / 1e3:.4g} kPa at {r['slip_at_peak'] * 1e3:.3g} mm, sliding "
               f"{r['tau_sliding'] / 1e3:.4g} kPa (sd {r['tau_sliding_sd'] / 1e3:.2g}); grip {r['grip']:.2f} "
               f"({where}); {r['wall_seconds']:.0f} s")
-    if "fit" in res:
+    if "fit" in res and res.get("plate", "steel") == "soil":
+        f = res["fit"]
+        print(f"soil (horizontal planes): cohesion {f['adhesion'] / 1e3:.4g} kPa, friction angle "
+              f"{f['friction_angle']:.3g} deg (tan {f['tan_delta']:.3g})")
+    elif "fit" in res:
         f = res["fit"]
         print(f"interface: adhesion {f['adhesion'] / 1e3:.4g} kPa, friction angle {f['friction_angle']:.3g} deg "
               f"(tan {f['tan_delta']:.3g}; the plate's friction coefficient {res['interface_friction']:g})")

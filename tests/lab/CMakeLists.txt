@@ -42,7 +42,8 @@ set_tests_properties(lab_sand_triaxial_repose lab_sandstone_triaxial lab_clay_tr
   ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 480)
 
 # Interface shear (scripts/lab/shear.py) of the calibrated clay on a steel plate: Coulomb's
-# bound tau <= mu sigma_n without a wall surface energy, an adhesion above it with one.
+# bound tau <= mu sigma_n without a wall surface energy, an adhesion above it with one; with
+# a gripping plate the clay shears within itself, between that bound and its envelope.
 add_test(NAME lab_clay_interface_shear
   COMMAND ${KERF_PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_shear.py
           ${PROJECT_SOURCE_DIR}/cases/materials/clay_chen_cohesive.yaml ${CMAKE_BINARY_DIR}/tests/lab_runs/clay_shear

@@ -12,7 +12,12 @@
    exceeds mu sigma_n, which no cohesionless interface can; the fitted adhesion is positive
    and at most mu N F_po / A, every grain of the lowest layer (N) pulled by its full
    pull-off F_po = 2 pi Gamma_w r onto the plate.
+3. With --plate soil, at 5 kPa: the plate grips, so the slip goes into the layer (grip at
+   least GRIP_SLIDES), and the layer carries more than the steel interface's Coulomb bound
+   mu sigma_n but no more than the clay's own Mohr-Coulomb envelope c + sigma_n tan(phi)
+   from the triaxial (the material's first line): no plane can carry more than that.
 """
+import math
 import os
 import sys
 
@@ -23,6 +28,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts", "lab"))
 import lab  # noqa: E402
 import shear  # noqa: E402
+
+sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts", "validation"))
+import clay  # noqa: E402
 
 NORMAL = "5e3,20e3"
 HOLD_TOL = 0.03
@@ -37,8 +45,8 @@ def check(ok, what):
         FAILED.append(what)
 
 
-def run(material, out, kerf):
-    args = ["shear", material, "--out", out, "--normal", NORMAL]
+def run(material, out, kerf, normal=NORMAL, extra=()):
+    args = ["shear", material, "--out", out, "--normal", normal, *extra]
     if kerf:
         args += ["--kerf", kerf]
     return lab.main(args)
@@ -82,6 +90,16 @@ def main():
     bound = mu * np.sum(2.0 * np.pi * gamma_w * layer[:, 3]) / shear.LAYER["width"] ** 2
     a = res["fit"]["adhesion"]
     check(0.0 < a <= bound, f"adhesion {a:.4g} Pa in (0, mu N F_po / A = {bound:.4g} Pa]")
+
+    c, phi = clay.lab_values(material)  # what calibrate.py's triaxial measured
+    soil = run(material, os.path.join(work, "soil"), kerf, "5e3", ["--plate", "soil"])["runs"][0]
+    s = soil["sigma_n"]
+    check(abs(s / soil["sigma_n_target"] - 1.0) <= HOLD_TOL, f"soil plate: sigma_n held: {s:.4g} Pa")
+    check(not soil["slides_at_plate"], f"soil plate: the slip goes into the layer (grip {soil['grip']:.2f})")
+    envelope = c + s * math.tan(math.radians(phi))
+    check(mu * s < soil["tau_sliding"] <= soil["tau_peak"] <= envelope,
+          f"soil plate: mu sigma_n ({mu * s:.4g} Pa) < tau sliding {soil['tau_sliding']:.4g} Pa <= peak "
+          f"{soil['tau_peak']:.4g} Pa <= c + sigma_n tan(phi) ({envelope:.4g} Pa)")
     if FAILED:
         print(f"{len(FAILED)} check(s) failed")
         sys.exit(1)
