@@ -26,8 +26,9 @@ gives the layer's strength instead: `grip` says where it went (the lowest grains
 x velocity over the plate's at the end; near 0: the plate slides under the layer; near 1:
 the grains ride with the plate).
 
-With --plate soil the plate grips like the platen, so the layer shears within itself
-(a direct simple shear of the periodic layer) and the fit is the soil's own envelope
+With --plate soil the plate grips like the platen and both resist the grains' rolling
+(SOIL_WALL_ROLLING), so the layer shears within itself (a direct simple shear of the
+periodic layer) and the fit is the soil's own envelope
 on horizontal planes, tau = c_h + sigma_n tan(phi_h). A triaxial's c and phi give the same
 line only if the horizontal plane is the failure plane; for a layer shearing at constant
 volume with principal stresses that rotate freely (Davis 1968) it is
@@ -52,6 +53,7 @@ SLIDING = 0.5             # the sliding value: mean over this last fraction of t
 GRIP_SLIDES = 0.5         # grip below this: the plate slides under the layer
 PLATEN = dict(lab.STEEL, friction=1.0)
 INTERFACE_FRICTION = 0.364  # the plate's default: tan 20 deg, clay_blade's steel
+SOIL_WALL_ROLLING = 1.0     # --plate soil: the walls' rolling friction against the grains
 
 
 def cut_layer(bed, shift, height):
@@ -77,6 +79,10 @@ def make_deck(grain, mats, spec_file, spec, c, sigma_n, interface_friction, plat
     # surface energy, so the slip cannot choose the top instead of the plate.
     gamma = float(mats[grain].get("surface_energy", 0.0))
     pairs = [{"materials": [grain, "platen"], "friction": 1.0, "surface_energy": gamma}]
+    if plate == "soil":
+        # Spheres roll on a flat wall whatever its friction: with rolling resistance the two
+        # walls hold their grains as a rough shear box's studs would.
+        pairs[0]["rolling_friction"] = SOIL_WALL_ROLLING
     area = LAYER["width"] ** 2
     return {
         "name": "lab_shear",
