@@ -177,6 +177,14 @@ def fit_envelope(sigma, tau):
     return {"adhesion": float(a), "friction_angle": math.degrees(math.atan(slope)), "tan_delta": float(slope)}
 
 
+def envelope_text(fit, plate):
+    """The fitted line in words: an interface's adhesion and friction angle on steel, or the
+    soil's own cohesion and friction angle on horizontal planes."""
+    what = ("interface: adhesion", "friction angle") if plate == "steel" else \
+        ("soil (horizontal planes): cohesion", "friction angle")
+    return f"{what[0]} {fit['adhesion'] / 1e3:.4g} kPa, {what[1]} {fit['friction_angle']:.3g} deg"
+
+
 def plot(path, runs, fit, plate="steel"):
     fig, axs = lab.figure(2, (10, 4))
     for r in runs:
@@ -191,8 +199,7 @@ def plot(path, runs, fit, plate="steel"):
     if fit is not None:
         x = np.linspace(0.0, 1.1 * s.max(), 20)
         axs[1].plot(x / 1e3, (fit["adhesion"] + fit["tan_delta"] * x) / 1e3, "r-", label="fit")
-        title = (f"a {fit['adhesion'] / 1e3:.3g} kPa, delta {fit['friction_angle']:.3g} deg" if plate == "steel" else
-                 f"soil: c_h {fit['adhesion'] / 1e3:.3g} kPa, phi_h {fit['friction_angle']:.3g} deg")
+        title = envelope_text(fit, plate)
     axs[1].set_xlabel("normal stress [kPa]")
     axs[1].set_ylabel("shear stress [kPa]")
     axs[1].set_title(title)
@@ -230,13 +237,10 @@ def report(res):
               f"{r['tau_peak'] / 1e3:.4g} kPa at {r['slip_at_peak'] * 1e3:.3g} mm, sliding "
               f"{r['tau_sliding'] / 1e3:.4g} kPa (sd {r['tau_sliding_sd'] / 1e3:.2g}); grip {r['grip']:.2f} "
               f"({where}); {r['wall_seconds']:.0f} s")
-    if "fit" in res and res.get("plate", "steel") == "soil":
+    if "fit" in res:
+        plate = res.get("plate", "steel")
         f = res["fit"]
-        print(f"soil (horizontal planes): cohesion {f['adhesion'] / 1e3:.4g} kPa, friction angle "
-              f"{f['friction_angle']:.3g} deg (tan {f['tan_delta']:.3g})")
-    elif "fit" in res:
-        f = res["fit"]
-        print(f"interface: adhesion {f['adhesion'] / 1e3:.4g} kPa, friction angle {f['friction_angle']:.3g} deg "
-              f"(tan {f['tan_delta']:.3g}; the plate's friction coefficient {res['interface_friction']:g})")
+        plate_mu = f"; the plate's friction coefficient {res['interface_friction']:g}" if plate == "steel" else ""
+        print(f"{envelope_text(f, plate)} (tan {f['tan_delta']:.3g}{plate_mu})")
     else:
         print("one normal stress: give two or more (--normal a,b) for adhesion and friction angle")

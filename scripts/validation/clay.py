@@ -32,7 +32,6 @@ ALPHA, DELTA = 51.5, math.degrees(math.atan(0.364))
 H_I, WIDTH, RHO_B = 0.005, 0.0118, 2650 * 0.60
 BLADE_HEIGHT = 0.0116 * math.sin(math.radians(ALPHA))
 TOL = 0.3  # VALIDATION.md case 18
-EDGE_X0, EDGE_Z, SPEED = -0.002, 0.0052, 0.2  # the blade's edge at t = 0 and its speed (case.yaml)
 
 
 def lab_values(path=MATERIAL):
@@ -75,18 +74,22 @@ def one_run(a, name, sets):
 def face_slip(run):
     """Median speeds [m/s] up the blade's face, relative to the blade, of the grains touching
     it and of the grains 1.5-3.5 mm in front of it (between 1 and 9 mm up the face), in
-    the run's last checkpoint."""
-    f = h5py.File(sorted(glob.glob(os.path.join(run, "checkpoint", "ckpt_*.h5")))[-1], "r")
-    keys = f["history/surfaces/keys"][:]
-    names = [w["name"] for w in yaml.safe_load(f.attrs["deck_yaml"])["walls"]]
-    gid, x, v = f["particles/gid"][:], f["particles/x"][:], f["particles/v"][:]
+    the run's last checkpoint. The blade (the deck's first tool) is read from the deck the
+    checkpoint carries."""
+    with h5py.File(sorted(glob.glob(os.path.join(run, "checkpoint", "ckpt_*.h5")))[-1], "r") as f:
+        keys = f["history/surfaces/keys"][:]
+        deck = yaml.safe_load(f.attrs["deck_yaml"])
+        gid, x, v = f["particles/gid"][:], f["particles/x"][:], f["particles/v"][:]
+        t = float(f.attrs["time"])
+    blade = deck["tools"][0]
+    velocity = np.array(blade["velocity"], dtype=float)
     where = {g: i for i, g in enumerate(gid)}
     # Surfaces are numbered walls first, then tools: the blade is the one after the walls.
-    touching = np.array([where[g] for g in keys[keys[:, 1] == len(names), 0]])
-    a = math.radians(ALPHA)
+    touching = np.array([where[g] for g in keys[keys[:, 1] == len(deck["walls"]), 0]])
+    a = math.radians(blade["angle"])
     up, out = np.array([-math.cos(a), 0.0, math.sin(a)]), np.array([math.sin(a), 0.0, math.cos(a)])
-    rel = (v - np.array([SPEED, 0.0, 0.0])) @ up
-    d = x - np.array([EDGE_X0 + SPEED * float(f.attrs["time"]), 0.0, EDGE_Z])
+    rel = (v - velocity) @ up
+    d = x - (np.array(blade["edge"], dtype=float) + velocity * t)
     near = (d @ out > 1.5e-3) & (d @ out < 3.5e-3) & (d @ up > 1e-3) & (d @ up < 9e-3)
     return float(np.median(rel[touching])), float(np.median(rel[near]))
 

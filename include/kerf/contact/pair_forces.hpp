@@ -98,6 +98,8 @@ PairForceStats compute_pair_forces_with(ParticleStore& p, PairList& list, const 
   std::int64_t contacts_local = 0, contacts_shared = 0;
   double worst = 0.0;
   std::uint32_t worst_i = 0, worst_j = 0;
+  // That contact's lane values, for its step against its own period after the loop.
+  double worst_overlap = 0.0, worst_r_eff = 0.0, worst_m_eff = 1.0;
 
   // Images differ only across periodic boundaries: elsewhere they are not even loaded.
   const bool periodic = box.any_periodic();
@@ -171,6 +173,9 @@ PairForceStats compute_pair_forces_with(ParticleStore& p, PairList& list, const 
         worst = b.overlap[l] / r_min;
         worst_i = i;
         worst_j = j;
+        worst_overlap = b.overlap[l];
+        worst_r_eff = b.r_eff[l];
+        worst_m_eff = b.m_eff[l];
       }
     }
     b.n = 0;
@@ -267,11 +272,8 @@ PairForceStats compute_pair_forces_with(ParticleStore& p, PairList& list, const 
   if (worst > 0.0) {
     stats.worst_a = p.gid[worst_i];
     stats.worst_b = p.gid[worst_j];
-    const double ri = rad[worst_i], rj = rad[worst_j];
-    const double m_eff = mass[worst_i] * mass[worst_j] / (mass[worst_i] + mass[worst_j]);
-    const double k_n = Law::normal_stiffness(table(mat[worst_i], mat[worst_j]), ri * rj / (ri + rj),
-                                             worst * std::min(ri, rj));
-    stats.step_omega = dt * std::sqrt(k_n / m_eff);
+    const double k_n = Law::normal_stiffness(table(mat[worst_i], mat[worst_j]), worst_r_eff, worst_overlap);
+    stats.step_omega = dt * std::sqrt(k_n / worst_m_eff);
   }
   return stats;
 }

@@ -49,8 +49,9 @@ struct SurfaceForceStats {
   double max_overlap_ratio = 0.0;
   std::int64_t worst_gid = -1;
   int worst_surface = -1;
-  std::uint32_t worst_i = 0;  ///< owned index of that particle
-  double step_omega = 0.0;    ///< dt sqrt(k_n / m) of that contact (PairForceStats::step_omega)
+  std::uint32_t worst_i = 0;   ///< owned index of that particle
+  double worst_overlap = 0.0;  ///< its overlap [m]
+  double step_omega = 0.0;     ///< dt sqrt(k_n / m) of that contact (PairForceStats::step_omega)
 };
 
 /// Kinematics of owned particle i touching a surface along `normal` with `overlap`, the
@@ -102,6 +103,7 @@ inline void surface_contact(ParticleStore& p, std::uint32_t i, Surface& surf, co
     stats.worst_gid = p.gid[i];
     stats.worst_surface = s;
     stats.worst_i = i;
+    stats.worst_overlap = kin.overlap;
   }
 }
 
@@ -179,6 +181,7 @@ SurfaceForceStats compute_surface_forces_with(ParticleStore& p, SurfaceSet& surf
         stats.worst_gid = m.worst_gid;
         stats.worst_surface = m.worst_surface;
         stats.worst_i = m.worst_i;
+        stats.worst_overlap = m.worst_overlap;
       }
       continue;
     }
@@ -223,15 +226,15 @@ SurfaceForceStats compute_surface_forces_with(ParticleStore& p, SurfaceSet& surf
         stats.worst_gid = p.gid[i];
         stats.worst_surface = static_cast<int>(s);
         stats.worst_i = i;
+        stats.worst_overlap = kin.overlap;
       }
     }
   }
   if (stats.worst_surface >= 0) {
     const std::uint32_t i = stats.worst_i;
-    const double r = p.radius[i];
     const PairCoeffs& c =
         table.surface(p.material[i], surfaces[static_cast<std::size_t>(stats.worst_surface)]->material());
-    stats.step_omega = dt * std::sqrt(Law::normal_stiffness(c, r, stats.max_overlap_ratio * r) / p.mass[i]);
+    stats.step_omega = dt * std::sqrt(Law::normal_stiffness(c, p.radius[i], stats.worst_overlap) / p.mass[i]);
   }
   return stats;
 }
