@@ -8,17 +8,20 @@
 # of the medians, and the median of the repeats' own ratios (each repeat runs kerf and
 # Yade back to back, so a shared machine's slow spells cancel in its ratio).
 #
-# usage: scripts/bench/bonded.sh [--ranks "1 2"] [--repeats N] [--out DIR]
+# Yade is installed first when it is missing (--no-peer: kerf only).
+#
+# usage: scripts/bench/bonded.sh [--ranks "1 2"] [--repeats N] [--out DIR] [--no-peer]
 #        environment: KERF_SHARED (default: ../shared beside the repository)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-ranks="1 2" repeats=1 out="$root/out/bench/bonded"
+ranks="1 2" repeats=1 out="$root/out/bench/bonded" no_peer=0
 while (($#)); do
   case $1 in
     --ranks) ranks=$2; shift 2 ;;
     --repeats) repeats=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    *) echo "bonded.sh: unknown option '$1' (allowed: --ranks, --repeats, --out)" >&2; exit 2 ;;
+    --no-peer) no_peer=1; shift ;;
+    *) echo "bonded.sh: unknown option '$1' (allowed: --ranks, --repeats, --out, --no-peer)" >&2; exit 2 ;;
   esac
 done
 source "$root/scripts/bench/common.sh"
@@ -60,9 +63,12 @@ run_yade() {  # repeat
   echo "yade,1,$rep,$(field N),$(field bonds_start),$(field steps),$(field pss)," >> "$results"
 }
 
+have_yade=0
+if peer_ready yade yade; then have_yade=1; else echo "bonded.sh: Yade not run (--no-peer, or the Debian package yade could not be installed)"; fi
+
 for rep in $(seq 1 "$repeats"); do
   for np in $ranks; do run_kerf "$np" "$rep"; done
-  if command -v yade > /dev/null; then run_yade "$rep" || true; fi
+  if ((have_yade)); then run_yade "$rep" || true; fi
 done
 
 "$KERF_PYTHON" - "$results" <<'PY'

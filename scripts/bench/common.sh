@@ -6,3 +6,13 @@ shared=${KERF_SHARED:-$(cd "$root/.." && pwd)/shared}
 source "$root/scripts/env.sh"
 [ -x "$root/build/bin/kerf" ] || "$root/scripts/setup.sh"
 kerf="$root/build/bin/kerf"
+
+# peer_ready PACKAGE COMMAND: whether the peer code can run here; installs its Debian
+# package first when it is missing, unless the script was given --no-peer (no_peer=1).
+source "$root/scripts/packages.sh"
+peer_ready() {
+  command -v "$2" > /dev/null && return 0
+  ((${no_peer:-0})) && return 1
+  install_missing "$1" || echo "$(basename "$0"): could not install $1" >&2
+  command -v "$2" > /dev/null
+}

@@ -6,11 +6,13 @@
 # package yade), runs its FlowEngine deck from ../shared/bench/peers with the flow on and
 # off in the same invocation and prints its overhead beside ours.
 #
-# usage: scripts/bench/coupled.sh [--ranks "1 2"] [--steps N] [--interval N] [--repeats N] [--out DIR]
+# Yade is installed first when it is missing (--no-peer: kerf only).
+#
+# usage: scripts/bench/coupled.sh [--ranks "1 2"] [--steps N] [--interval N] [--repeats N] [--out DIR] [--no-peer]
 #        environment: KERF_SHARED (default: ../shared beside the repository)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-ranks="1 2" steps=2000 interval=10 repeats=1 out="$root/out/bench/coupled"
+ranks="1 2" steps=2000 interval=10 repeats=1 out="$root/out/bench/coupled" no_peer=0
 while (($#)); do
   case $1 in
     --ranks) ranks=$2; shift 2 ;;
@@ -18,7 +20,8 @@ while (($#)); do
     --interval) interval=$2; shift 2 ;;
     --repeats) repeats=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    *) echo "coupled.sh: unknown option '$1' (allowed: --ranks, --steps, --interval, --repeats, --out)" >&2; exit 2 ;;
+    --no-peer) no_peer=1; shift ;;
+    *) echo "coupled.sh: unknown option '$1' (allowed: --ranks, --steps, --interval, --repeats, --out, --no-peer)" >&2; exit 2 ;;
   esac
 done
 source "$root/scripts/bench/common.sh"
@@ -59,12 +62,15 @@ run_yade() {  # flow(0|1) repeat
   echo "yade,$([ "$flow" = 1 ] && echo flow || echo dem),1,$rep,400,$(awk -v l="$loop" 'BEGIN{print l / 400}'),,," >> "$results"
 }
 
+have_yade=0
+if peer_ready yade yade; then have_yade=1; else echo "coupled.sh: Yade not run (--no-peer, or the Debian package yade could not be installed)"; fi
+
 for rep in $(seq 1 "$repeats"); do
   for np in $ranks; do
     run_kerf off "$np" "$rep"   # DEM-only and coupled interleaved, so drift hits both
     run_kerf darcy "$np" "$rep"
   done
-  if command -v yade > /dev/null; then
+  if ((have_yade)); then
     run_yade 0 "$rep" && run_yade 1 "$rep" || true
   fi
 done

@@ -4,18 +4,21 @@
 # LIGGGHTS from the peers' decks in the same invocation. Prints particle-steps/s, the
 # kerf/LIGGGHTS ratio, bytes per particle and the mean blade force of "cut".
 #
-# usage: scripts/bench/dem.sh [--ranks "1 2"] [--scenes "bed cut"] [--repeats N] [--out DIR]
+# LIGGGHTS is installed first when it is missing (--no-peer: kerf only).
+#
+# usage: scripts/bench/dem.sh [--ranks "1 2"] [--scenes "bed cut"] [--repeats N] [--out DIR] [--no-peer]
 #        environment: KERF_SHARED (default: ../shared beside the repository)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-ranks="1 2" scenes="bed cut" repeats=1 out="$root/out/bench/dem"
+ranks="1 2" scenes="bed cut" repeats=1 out="$root/out/bench/dem" no_peer=0
 while (($#)); do
   case $1 in
     --ranks) ranks=$2; shift 2 ;;
     --scenes) scenes=$2; shift 2 ;;
     --repeats) repeats=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    *) echo "dem.sh: unknown option '$1' (allowed: --ranks, --scenes, --repeats, --out)" >&2; exit 2 ;;
+    --no-peer) no_peer=1; shift ;;
+    *) echo "dem.sh: unknown option '$1' (allowed: --ranks, --scenes, --repeats, --out, --no-peer)" >&2; exit 2 ;;
   esac
 done
 source "$root/scripts/bench/common.sh"
@@ -62,7 +65,7 @@ run_liggghts() {  # scene ranks repeat
 }
 
 have_liggghts=0
-if command -v liggghts > /dev/null; then
+if peer_ready liggghts liggghts; then
   have_liggghts=1
   work="$out/peer_work"
   rm -rf "$work" && mkdir -p "$work/logs"
@@ -70,7 +73,7 @@ if command -v liggghts > /dev/null; then
   peers="$work/peers"
   (cd "$peers" && "$KERF_PYTHON" make_data.py > /dev/null)
 else
-  echo "dem.sh: liggghts not installed (apt-get install liggghts): kerf figures only"
+  echo "dem.sh: LIGGGHTS not run (--no-peer, or the Debian package liggghts could not be installed): kerf figures only"
 fi
 
 # Interleave the codes so slow drift of a shared machine affects both alike.
