@@ -2,11 +2,10 @@
 # Coupled-overhead benchmark: the sand_blade_30m cut with the pore pressure solved every
 # 10 steps against the same cut DEM-only (fluid.mode off), from the same submerged bed,
 # on 1 and 2 ranks. Prints time per step, the coupled/DEM-only ratio and the shares of
-# coarse-graining, pressure solve and force interpolation. When Yade is installed (Debian
-# package yade), runs its FlowEngine deck from ../shared/bench/peers with the flow on and
-# off in the same invocation and prints its overhead beside ours.
-#
-# Yade is installed first when it is missing (--no-peer: kerf only).
+# coarse-graining, pressure solve and force interpolation. Yade (Debian package yade,
+# installed first when missing; --no-peer: kerf only) runs its FlowEngine deck from
+# ../shared/bench/peers with the flow on and off in the same invocation, and its overhead
+# is printed beside ours.
 #
 # usage: scripts/bench/coupled.sh [--ranks "1 2"] [--steps N] [--interval N] [--repeats N] [--out DIR] [--no-peer]
 #        environment: KERF_SHARED (default: ../shared beside the repository)

@@ -1,10 +1,9 @@
 #!/usr/bin/env bash
 # DEM throughput benchmark: the scenes "bed" and "cut" of ../shared/bench (bench_spec.md)
-# on 1 and 2 ranks, in kerf and, when the Debian package liggghts is installed, in
-# LIGGGHTS from the peers' decks in the same invocation. Prints particle-steps/s, the
-# kerf/LIGGGHTS ratio, bytes per particle and the mean blade force of "cut".
-#
-# LIGGGHTS is installed first when it is missing (--no-peer: kerf only).
+# on 1 and 2 ranks, in kerf and in LIGGGHTS (Debian package liggghts, installed first when
+# missing; --no-peer: kerf only) from the peers' decks in the same invocation. Prints
+# particle-steps/s, the kerf/LIGGGHTS ratio, bytes per particle and the mean blade force
+# of "cut".
 #
 # usage: scripts/bench/dem.sh [--ranks "1 2"] [--scenes "bed cut"] [--repeats N] [--out DIR] [--no-peer]
 #        environment: KERF_SHARED (default: ../shared beside the repository)
