@@ -3,10 +3,11 @@
 # bonded into a block and compressed by a platen, 300 timed steps after 50 warm-up steps,
 # in kerf (parallel bonds, scripts/bench/decks/bonded.yaml) on 1 and 2 ranks and in Yade
 # (CohFrictMat, ../shared/bench/peers/yade_bonded.py, 1 thread; Debian package yade,
-# installed first when missing; --no-peer: kerf only) in the same invocation. Prints particle-steps/s, bonds, the
-# share of the pair pass (contacts and bonds, one pass) and the kerf/Yade ratio per core:
-# of the medians, and the median of the repeats' own ratios (each repeat runs kerf and
-# Yade back to back, so a shared machine's slow spells cancel in its ratio).
+# installed first when missing; --no-peer: kerf only) in the same invocation. Prints
+# particle-steps/s, bonds, the share of the pair pass (contacts and bonds, one pass) and
+# the kerf/Yade ratio per core: of the medians, and the median of the repeats' own ratios
+# (each repeat runs kerf and Yade back to back, so a shared machine's slow spells cancel
+# in its ratio).
 #
 # usage: scripts/bench/bonded.sh [--ranks "1 2"] [--repeats N] [--out DIR] [--no-peer]
 #        environment: KERF_SHARED (default: ../shared beside the repository)
