@@ -8,11 +8,13 @@ source "$root/scripts/env.sh"
 kerf="$root/build/bin/kerf"
 
 # peer_ready PACKAGE COMMAND: whether the peer code can run here; installs its Debian
-# package first when it is missing, unless the script was given --no-peer (no_peer=1).
+# package first when it is missing, unless the script was given --no-peer (no_peer=1),
+# and says so when the peer will not run.
 source "$root/scripts/packages.sh"
 peer_ready() {
   command -v "$2" > /dev/null && return 0
-  ((${no_peer:-0})) && return 1
-  install_missing "$1" || echo "$(basename "$0"): could not install $1" >&2
-  command -v "$2" > /dev/null
+  ((${no_peer:-0})) || install_missing "$1" || true
+  command -v "$2" > /dev/null && return 0
+  echo "$(basename "$0"): $2 not run (--no-peer, or the Debian package $1 could not be installed): kerf figures only"
+  return 1
 }

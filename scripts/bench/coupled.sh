@@ -62,7 +62,7 @@ run_yade() {  # flow(0|1) repeat
 }
 
 have_yade=0
-if peer_ready yade yade; then have_yade=1; else echo "coupled.sh: Yade not run (--no-peer, or the Debian package yade could not be installed)"; fi
+peer_ready yade yade && have_yade=1
 
 for rep in $(seq 1 "$repeats"); do
   for np in $ranks; do

@@ -71,8 +71,6 @@ if peer_ready liggghts liggghts; then
   cp "$bed_csv" "$work/" && cp -r "$shared/bench/peers" "$work/peers"
   peers="$work/peers"
   (cd "$peers" && "$KERF_PYTHON" make_data.py > /dev/null)
-else
-  echo "dem.sh: LIGGGHTS not run (--no-peer, or the Debian package liggghts could not be installed): kerf figures only"
 fi
 
 # Interleave the codes so slow drift of a shared machine affects both alike.
