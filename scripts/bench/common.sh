@@ -12,9 +12,10 @@ kerf="$root/build/bin/kerf"
 # and says so when the peer will not run.
 source "$root/scripts/packages.sh"
 peer_ready() {
-  command -v "$2" > /dev/null && return 0
-  ((${no_peer:-0})) || install_missing "$1" || true
-  command -v "$2" > /dev/null && return 0
+  if ! ((${no_peer:-0})); then
+    command -v "$2" > /dev/null || install_missing "$1" || true
+    command -v "$2" > /dev/null && return 0
+  fi
   echo "$(basename "$0"): $2 not run (--no-peer, or the Debian package $1 could not be installed): kerf figures only"
   return 1
 }
