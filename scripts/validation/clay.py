@@ -25,12 +25,10 @@ ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 DECK = os.path.join(ROOT, "cases", "clay_blade", "cohesive.yaml")
 MATERIAL = os.path.join(ROOT, "cases", "materials", "clay_chen_cohesive.yaml")
 ADHESIVE = os.path.join(ROOT, "cases", "materials", "clay_chen_adhesive.yaml")
-# clay_blade geometry (case.yaml): 51.5 deg blade 11.6 mm up its face (the deck's `height`),
-# edge 5 mm below the settled surface, period 11.8 mm across the blade, external friction
-# 0.364 (20 deg), bed porosity 0.40. Miedema's h_b is the blade's vertical height.
-ALPHA, DELTA = 51.5, math.degrees(math.atan(0.364))
-H_I, WIDTH, RHO_B = 0.005, 0.0118, 2650 * 0.60
-BLADE_HEIGHT = 0.0116 * math.sin(math.radians(ALPHA))
+# What the run's deck does not hold: the edge's depth below the settled surface (case.yaml
+# puts it 5 mm down) and the bed's bulk density (porosity 0.40). The blade, the period and
+# the external friction are read from the deck each run carries (blade_geometry).
+H_I, RHO_B = 0.005, 2650 * 0.60
 TOL = 0.3  # VALIDATION.md case 18
 
 
@@ -67,15 +65,33 @@ def one_run(a, name, sets):
     rows = cut_runs.series_rows(run)
     late = [-float(r["blade_fx"]) for r in rows if abs(float(r["blade_dx"])) > 0.5 * s["travel"]]
     s["fx_sd"] = (sum((f - s["fx"]) ** 2 for f in late) / (len(late) - 1)) ** 0.5
-    s["face_slip"], s["chip_slip"] = face_slip(run)
+    s["face_slip"], s["chip_slip"], deck = face_slip(run)
+    s["geometry"] = blade_geometry(deck)
     return s
+
+
+def blade_geometry(deck):
+    """Miedema's blade angle alpha [deg], blade height h_b (the face's vertical extent) [m],
+    width w (the period across the blade) [m] and external friction angle delta [deg], from
+    a run's deck: the first tool, the domain's y extent, and the friction of the contact
+    pair of the bed's material with the blade's."""
+    blade = deck["tools"][0]
+    alpha = float(blade["angle"])
+    width = float(deck["domain"]["hi"][1]) - float(deck["domain"]["lo"][1])
+    pair = {deck["particles"]["material"], blade["material"]}
+    frictions = [float(p["friction"]) for p in deck.get("contact", {}).get("pairs", [])
+                 if set(p["materials"]) == pair and "friction" in p]
+    if not frictions:
+        raise RuntimeError(f"the deck has no contact pair {sorted(pair)} with a friction: delta is not known")
+    return {"alpha": alpha, "h_b": float(blade["height"]) * math.sin(math.radians(alpha)), "width": width,
+            "delta": math.degrees(math.atan(frictions[0]))}
 
 
 def face_slip(run):
     """Median speeds [m/s] up the blade's face, relative to the blade, of the grains touching
     it and of the grains 1.5-3.5 mm in front of it (between 1 and 9 mm up the face), in
-    the run's last checkpoint. The blade (the deck's first tool) is read from the deck the
-    checkpoint carries."""
+    the run's last checkpoint, and the deck that checkpoint carries (the blade is its
+    first tool)."""
     with h5py.File(sorted(glob.glob(os.path.join(run, "checkpoint", "ckpt_*.h5")))[-1], "r") as f:
         keys = f["history/surfaces/keys"][:]
         deck = yaml.safe_load(f.attrs["deck_yaml"])
@@ -91,7 +107,7 @@ def face_slip(run):
     rel = (v - velocity) @ up
     d = x - (np.array(blade["edge"], dtype=float) + velocity * t)
     near = (d @ out > 1.5e-3) & (d @ out < 3.5e-3) & (d @ up > 1e-3) & (d @ up < 9e-3)
-    return float(np.median(rel[touching])), float(np.median(rel[near]))
+    return float(np.median(rel[touching])), float(np.median(rel[near])), deck
 
 
 def runs(a, size, load):
@@ -109,9 +125,16 @@ def rows(table, runs, ci):
         return
     c, phi = lab_values()
     s = runs["cohesive"]
-    fh = miedema.cohesive(ALPHA, phi, DELTA, H_I, BLADE_HEIGHT, WIDTH, c, rho_b=RHO_B)[0]
-    flow = miedema.flow_type(ALPHA, c, H_I, WIDTH)
-    what = f"c {c / 1e3:.1f} kPa, phi {phi:.1f} deg (lab), delta {DELTA:.0f} deg"
+
+    def equilibrium(run, delta=None, a=0.0):
+        """-F_h of Miedema's c-phi(-a) layer for that run's blade; delta defaults to the deck's."""
+        g = run["geometry"]
+        return miedema.cohesive(g["alpha"], phi, g["delta"] if delta is None else delta, H_I, g["h_b"], g["width"], c,
+                                a=a, rho_b=RHO_B)[0]
+
+    fh = equilibrium(s)
+    flow = miedema.flow_type(s["geometry"]["alpha"], c, H_I, s["geometry"]["width"])
+    what = f"c {c / 1e3:.1f} kPa, phi {phi:.1f} deg (lab), delta {s['geometry']['delta']:.0f} deg"
     err = s["fx"] / fh - 1.0
     table.add("clay_blade (cohesive)", f"mean F_h over the second half of the travel vs the c-phi equilibrium, {what}",
               f"{s['fx']:.3f} N (rows scatter {s['fx_sd']:.3f} N)", f"{fh:.3f} N", f"{100 * err:+.0f}%",
@@ -121,17 +144,17 @@ def rows(table, runs, ci):
               "reported (friction left out)", False)
     ad, _ = adhesion_values()
     s = runs["adhesive"]
-    fh = miedema.cohesive(ALPHA, phi, DELTA, H_I, BLADE_HEIGHT, WIDTH, c, a=ad, rho_b=RHO_B)[0]
+    fh = equilibrium(s, a=ad)
     err = s["fx"] / fh - 1.0
     table.add("clay_blade (adhesive)", f"the same with the blade's adhesion: vs the c-phi-a equilibrium, {what}, "
               f"a {ad / 1e3:.2f} kPa (interface shear)",
               f"{s['fx']:.3f} N (rows scatter {s['fx_sd']:.3f} N)", f"{fh:.3f} N", f"{100 * err:+.0f}%",
               ("pass" if abs(err) <= TOL else "FAIL") + " (30%)", False)
     f0 = runs["cohesive"]["fx"]
-    fh0 = miedema.cohesive(ALPHA, phi, DELTA, H_I, BLADE_HEIGHT, WIDTH, c, rho_b=RHO_B)[0]
+    fh0 = equilibrium(runs["cohesive"])
     table.add("clay_blade (adhesive)", "what the adhesion adds: F_h(a) / F_h(0)", f"{s['fx'] / f0:.2f}",
               f"{fh / fh0:.2f}", f"{100 * ((s['fx'] / f0) / (fh / fh0) - 1):+.0f}%", "reported", False)
-    stuck = miedema.cohesive(ALPHA, phi, phi, H_I, BLADE_HEIGHT, WIDTH, c, a=c, rho_b=RHO_B)[0]
+    stuck = equilibrium(s, delta=phi, a=c)
     table.add("clay_blade (adhesive)", "the same vs the equilibrium of a face that does not slip (the clay shears "
               "beside it: delta = phi, a = c)", f"{s['fx']:.3f} N", f"{stuck:.3f} N",
               f"{100 * (s['fx'] / stuck - 1):+.0f}%", "reported (upper bound)", False)
