@@ -41,7 +41,8 @@ JOINT = ("[{name: joint60, dip: 60, dip_direction: 90, spacing: 2.0e-3, count: 4
          "shear_strength: 10.0e6, friction: 0.25}]")
 
 # Beds: (length, height) of the generate region [m].
-BEDS = {"full": {"shallow": (0.022, 0.015), "mid": (0.024, 0.020), "deep": (0.030, 0.027)},
+BEDS = {"full": {"shallow": (0.022, 0.015), "mid": (0.024, 0.020), "deep": (0.030, 0.027),
+                  "long_shallow": (0.038, 0.015), "long_mid": (0.040, 0.020)},
         "ci": {"ci": (0.010, 0.008)}}
 # The depth cuts run at the case's speed V and at V / 2: with the mass scaling, F/(w d)
 # falls with the speed (README.md "Mass scaling").
@@ -70,6 +71,11 @@ def run_list(size):
     runs["d33R"] = cut(33, "deep", 0.012)
     runs["d10R_v0.05"] = cut(10, "shallow", 0.008, V / 10)
     runs["d20R_5MPa"] = {**runs["d20R"], "sets": dict(WET)}
+    # The quasi-static depth series: at 0.05 m/s the impact stress rho c v is 0.15 UCS, and
+    # 24 mm of cut (three times the others) averages over several chips (README.md "What
+    # it shows": one chip more or less moves an 8 mm cut's mean by 30-50%).
+    for k, bed in ((5, "long_shallow"), (10, "long_shallow"), (20, "long_mid")):
+        runs[f"d{k}R_long"] = cut(k, bed, 0.024, V / 10)
     return runs
 
 

@@ -24,8 +24,10 @@ DROP = 0.25
 # The CI band for eps/UCS (doc/validation.md "Rock"): the mean F/(w d) of the CI cuts
 # at V / 2 over the UCS.
 CI_BAND = (0.5, 4.0)
-# The sweep's depth series: run-name suffix and speed (cases/rock_pdc_cut/sweep.py).
-SPEEDS = (("", sweep.V), ("_v0.25", sweep.V / 2), ("_v0.1", sweep.V / 5))
+# The sweep's depth series (cases/rock_pdc_cut/sweep.py): run-name suffix, speed, and how
+# the rows name it. The long series is the slowest, so each depth's row compares it.
+SPEEDS = (("", sweep.V, f"{sweep.V:g} m/s"), ("_v0.25", sweep.V / 2, f"{sweep.V / 2:g} m/s"),
+          ("_v0.1", sweep.V / 5, f"{sweep.V / 5:g} m/s"), ("_long", sweep.V / 10, f"{sweep.V / 10:g} m/s, 24 mm cuts"))
 
 
 def runs(a, size, load):
@@ -62,26 +64,29 @@ def rows(table, s, ci):
                       f"{r['fx_per_area'] / 1e6:.0f} MPa, {r['specific_energy'] / 1e6:.0f} MPa, {r['fz'] / r['fx']:.2f}",
                       "-", "-", "reported", False)
         return
-    depths = sorted({r["d_over_R"] for n, r in s.items() if "_" not in n})
+    # The depths of the depth series (any subset of the sweep: the rows of a series or a
+    # depth that was not run are left out).
+    series = {f"d{k}R{key}" for key, _, _ in SPEEDS for k in range(1, 100)}
+    depths = sorted({r["d_over_R"] for n, r in s.items() if n in series})
     for k in depths:
-        at = [(u, s[f"d{k}R{key}"]["fx_per_area"]) for key, u in SPEEDS if f"d{k}R{key}" in s]
-        u0, slow = min(at)
-        err, verdict = _within(slow, UCS, 0.25) if len(at) > 1 else ("-", "reported")
+        at = sorted((u, s[f"d{k}R{key}"]["fx_per_area"], label) for key, u, label in SPEEDS if f"d{k}R{key}" in s)
+        u0, slow, label0 = at[0]
+        slowest_only = len(at) == 1 and u0 < sweep.V
+        err, verdict = _within(slow, UCS, 0.25) if len(at) > 1 or slowest_only else ("-", "reported")
         table.add("rock_pdc_cut", f"d = {k}R: F_x/(w d) at the slowest speed vs UCS (faster cuts in brackets)",
-                  f"{slow / 1e6:.0f} MPa at {u0:g} m/s" + "".join(f" ({f / 1e6:.0f} at {u:g})" for u, f in sorted(at)[1:]),
-                  f"{UCS / 1e6:.1f} MPa", err, verdict + (" (25%)" if len(at) > 1 else ""), False)
+                  f"{slow / 1e6:.0f} MPa at {label0}" + "".join(f" ({f / 1e6:.0f} at {u:g})" for u, f, _ in at[1:]),
+                  f"{UCS / 1e6:.1f} MPa", err, verdict + (" (25%)" if verdict != "reported" else ""), False)
     speeds = sorted((r["speed"], r["fx_per_area"]) for n, r in s.items() if n.startswith("d10R_v") or n == "d10R")
     if len(speeds) >= 3:
         table.add("rock_pdc_cut", "d = 10R: F_x/(w d) at " + ", ".join(f"{u:g}" for u, _ in speeds) + " m/s",
                   " / ".join(f"{f / 1e6:.0f}" for _, f in speeds) + " MPa", "speed-independent (quasi-static)", "-",
                   "reported", False)
     zeta_ref = math.tan(math.radians(RAKE) + math.atan(MU_STEEL))
-    for k in depths:
+    for k in (k for k in depths if f"d{k}R" in s):
         r = s[f"d{k}R"]
         table.add("rock_pdc_cut", f"d = {k}R, {v:g} m/s: F_z/F_x vs zeta = tan(rake + atan mu)", f"{r['fz'] / r['fx']:.2f}",
                   f"{zeta_ref:.2f}", f"{100 * (r['fz'] / r['fx'] / zeta_ref - 1):+.0f}%", "reported", False)
-    for key, u in SPEEDS:
-        label = f"{u:g} m/s"
+    for key, u, label in SPEEDS:
         ks = [k for k in depths if k < SEED_TRANSITION and f"d{k}R{key}" in s]
         if len(ks) < 3:
             continue
@@ -92,12 +97,14 @@ def rows(table, s, ci):
         err, verdict = _within(a / sweep.PERIOD, UCS, 0.25)
         table.add("rock_pdc_cut", f"F_x vs d, {label}, d = {ks[0]}R-{ks[-1]}R: the line's slope over w vs UCS",
                   f"{a / sweep.PERIOD / 1e6:.0f} MPa", f"{UCS / 1e6:.1f} MPa", err, verdict + " (25%)", False)
-    per_area = [s[f"d{k}R"]["fx_per_area"] for k in depths]
-    past = [k for i, k in enumerate(depths) if i >= 2 and per_area[i] < (1 - DROP) * np.mean(per_area[:i])]
-    kerf = f"{past[0]}R" if past else f"> {depths[-1]}R"
-    table.add("rock_pdc_cut", f"transition depth ({v:g} m/s): first d whose F_x/(w d) falls {100 * DROP:.0f}% below "
-              "the shallower cuts' mean", kerf, f"{SEED_TRANSITION}R (seed, PFC2D)", "-",
-              "reported" + ("" if past or depths[-1] >= SEED_TRANSITION else " (sweep ends before 33R)"), False)
+    at_v = [k for k in depths if f"d{k}R" in s]
+    per_area = [s[f"d{k}R"]["fx_per_area"] for k in at_v]
+    past = [k for i, k in enumerate(at_v) if i >= 2 and per_area[i] < (1 - DROP) * np.mean(per_area[:i])]
+    if len(at_v) >= 3:
+        table.add("rock_pdc_cut", f"transition depth ({v:g} m/s): first d whose F_x/(w d) falls {100 * DROP:.0f}% "
+                  "below the shallower cuts' mean", f"{past[0]}R" if past else f"> {at_v[-1]}R",
+                  f"{SEED_TRANSITION}R (seed, PFC2D)", "-",
+                  "reported" + ("" if past or at_v[-1] >= SEED_TRANSITION else " (sweep ends before 33R)"), False)
     wet, dry = s.get("d10R_5MPa"), s.get("d10R")
     if wet and dry:
         table.add("rock_pdc_cut", f"d = 10R, {v:g} m/s: 5 MPa of water (500 m) over dry: -F_x, cracks per mm",
