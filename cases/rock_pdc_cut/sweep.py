@@ -72,10 +72,12 @@ def run_list(size):
     runs["d10R_v0.05"] = cut(10, "shallow", 0.008, V / 10)
     runs["d20R_5MPa"] = {**runs["d20R"], "sets": dict(WET)}
     # The quasi-static depth series: at 0.05 m/s the impact stress rho c v is 0.15 UCS, and
-    # 24 mm of cut (three times the others) averages over several chips (README.md "What
+    # 20-24 mm of cut (three times the others) averages over more chips (README.md "What
     # it shows": one chip more or less moves an 8 mm cut's mean by 30-50%).
-    for k, bed in ((5, "long_shallow"), (10, "long_shallow"), (20, "long_mid")):
-        runs[f"d{k}R_long"] = cut(k, bed, 0.024, V / 10)
+    # At 20R the chips pushed ahead of the cutter reached the end wall past 20 mm (-F_x rose
+    # from 5-7 kN to 22-33 kN over the last 4 mm of a 24 mm cut): it stops at 20 mm.
+    for k, bed, travel in ((5, "long_shallow", 0.024), (10, "long_shallow", 0.024), (20, "long_mid", 0.020)):
+        runs[f"d{k}R_long"] = cut(k, bed, travel, V / 10)
     return runs
 
 
@@ -101,6 +103,10 @@ def prepare(a, name, length, height, common):
 def summarise(folder, spec, start_dx):
     rows = series_rows(folder)
     dx = np.array([float(r[f"{TOOL}_dx"]) for r in rows]) - start_dx  # edge travel into the bed
+    # A run may go on past the travel its spec names (a longer duration than the spec's, as
+    # the 24 mm run of d20R_long): its rows up to that travel are what the shorter run gives.
+    rows = [r for r, x in zip(rows, dx) if x <= spec["travel"] + 1e-9]
+    dx = dx[: len(rows)]
     fx = -np.array([float(r[f"{TOOL}_fx"]) for r in rows])
     fz = np.array([float(r[f"{TOOL}_fz"]) for r in rows])
     broken = np.array([float(r["bonds_broken"]) for r in rows])

@@ -27,14 +27,15 @@ CI_BAND = (0.5, 4.0)
 # The sweep's depth series (cases/rock_pdc_cut/sweep.py): run-name suffix, speed, and how
 # the rows name it. The long series is the slowest, so each depth's row compares it.
 SPEEDS = (("", sweep.V, f"{sweep.V:g} m/s"), ("_v0.25", sweep.V / 2, f"{sweep.V / 2:g} m/s"),
-          ("_v0.1", sweep.V / 5, f"{sweep.V / 5:g} m/s"), ("_long", sweep.V / 10, f"{sweep.V / 10:g} m/s, 24 mm cuts"))
+          ("_v0.1", sweep.V / 5, f"{sweep.V / 5:g} m/s"), ("_long", sweep.V / 10, f"{sweep.V / 10:g} m/s, 20-24 mm cuts"))
 
 
 def runs(a, size, load):
     """Runs (or, with --reuse, reads) the sweep's depth cuts into RUNS/rock_pdc_cut."""
     folder = os.path.join(a.runs, "rock_pdc_cut")
     summary = os.path.join(folder, "summary.json")
-    names = [n for n in sweep.run_list(size) if n.startswith("d") and ("_" not in n or n.endswith("_v0.25"))]
+    series = tuple(key for key, _, _ in SPEEDS)
+    names = [n for n in sweep.run_list(size) if n.startswith("d") and ("_" not in n or n.endswith(series[1:]))]
     if not (a.reuse and os.path.exists(summary)):
         subprocess.run([sys.executable, SWEEP, "--runs", folder, "--np", str(a.np), "--size", size, "--only", *names],
                        check=True)

@@ -6,7 +6,7 @@ reference value, error, verdict).
     validate.py [--size full|ci] [--runs out/validation] [--np 2] [--doc doc/validation.md]
                 [--reuse] [--cases sand rock]
 
---size full runs the cases at their default resolution (about 25 min on 2 cores) and,
+--size full runs the cases at their default resolution (about 2 hours on 2 cores) and,
 with --doc, rewrites that page. --size ci runs the CI-sized versions (a small bed, a
 short cut; about 2 min). Either way the exit code is 1 if a ratio test fails: the
 speed doubling of the non-cavitating force, the speed independence and head scaling of
