@@ -5,11 +5,11 @@ rock_pdc_cut sweep (README.md has the commands).
     plot.py [--runs out/rock_pdc_cut] [--png FILE]
 
 Reads RUNS/summary.json (sweep.py). Top: the mean -F_x over the second half of each cut
-against d/R, at 0.5, 0.25 and 0.1 m/s and the 20-24 mm cuts at 0.05 m/s, with the reference
-UCS w d; the 5 MPa cuts as squares. Middle: F_x/(w d) against d/R over the UCS. Bottom:
-the broken bonds against the cut length (the seed's crack count) of the 10R cuts (dry,
-5 MPa, speeds, rake 40 deg, joint set) and of the long cuts. Prints the table of
-README.md "What it shows".
+against d/R, at 0.5, 0.25 and 0.1 m/s and the 20-24 mm cuts at 0.05 m/s (on two
+packings), with the reference UCS w d; the 5 MPa cuts as squares. Middle: F_x/(w d)
+against d/R over the UCS. Bottom: the broken bonds against the cut length (the seed's
+crack count) of the 10R cuts (dry, 5 MPa, speeds, rake 40 deg, joint set) and of the
+long cuts. Prints the table of README.md "What it shows".
 """
 import argparse
 import json
@@ -46,9 +46,10 @@ def main():
               f"{r['fx_per_area'] / 1e6:.0f} | {r['specific_energy'] / 1e6:.0f} | {r['cracks_per_mm']:.1f} | "
               f"{r['particles']} | {r['wall_seconds']:.0f} |")
     fig, (ax_f, ax_e, ax_c) = plt.subplots(3, 1, figsize=(7, 10))
-    depth = sorted({r["d_over_R"] for n, r in s.items() if "_" not in n or n.endswith("_long")})
+    depth = sorted({r["d_over_R"] for n, r in s.items() if "_" not in n or n.endswith(("_long", "_long_seed4"))})
     for label, key, style in (("0.5 m/s", "", "o-"), ("0.25 m/s", "_v0.25", "v--"), ("0.1 m/s", "_v0.1", "^:"),
-                              ("0.05 m/s, 20-24 mm cuts", "_long", "D-")):
+                              ("0.05 m/s, 20-24 mm cuts", "_long", "D-"),
+                              ("the same, second packing", "_long_seed4", "d")):
         ks = [k for k in depth if f"d{k}R{key}" in s]
         if not ks:
             continue
@@ -64,7 +65,7 @@ def main():
     ax_f.axvline(33, color="grey", ls="--", lw=0.8)
     ax_f.text(33, ax_f.get_ylim()[1] * 0.9, " seed's transition", color="grey", fontsize=8)
     for name in ("d10R", "d10R_v0.25", "d10R_v0.1", "d10R_v0.05", "d10R_5MPa", "d10R_rake40", "d10R_joint60",
-                 "d5R_long", "d10R_long", "d20R_long"):
+                 "d5R_long", "d10R_long", "d20R_long", "d5R_long_seed4", "d10R_long_seed4"):
         if name in s:
             ax_c.plot(np.array(s[name]["cut_length"]) * 1e3, s[name]["cracks"], label=name)
     dress(ax_f, "depth of cut d / R", "mean -F_x, second half [N]")

@@ -42,8 +42,11 @@ JOINT = ("[{name: joint60, dip: 60, dip_direction: 90, spacing: 2.0e-3, count: 4
 
 # Beds: (length, height) of the generate region [m].
 BEDS = {"full": {"shallow": (0.022, 0.015), "mid": (0.024, 0.020), "deep": (0.030, 0.027),
-                  "long_shallow": (0.038, 0.015), "long_mid": (0.040, 0.020)},
+                  "long_shallow": (0.038, 0.015), "long_shallow_seed4": (0.038, 0.015), "long_mid": (0.040, 0.020),
+                  "long_mid_seed4": (0.040, 0.020)},
         "ci": {"ci": (0.010, 0.008)}}
+# Beds packed from another seed than the deck's (a second packing of the same bed).
+BED_SEEDS = {"long_shallow_seed4": 4, "long_mid_seed4": 4}
 # The depth cuts run at the case's speed V and at V / 2: with the mass scaling, F/(w d)
 # falls with the speed (README.md "Mass scaling").
 V = 0.5
@@ -78,6 +81,12 @@ def run_list(size):
     # from 5-7 kN to 22-33 kN over the last 4 mm of a 24 mm cut): it stops at 20 mm.
     for k, bed, travel in ((5, "long_shallow", 0.024), (10, "long_shallow", 0.024), (20, "long_mid", 0.020)):
         runs[f"d{k}R_long"] = cut(k, bed, travel, V / 10)
+    # The long cuts on a second packing: on the first, a slab of the bed came off over
+    # 8-18 mm of the 5R and 10R cuts (README.md "Quasi-static long cuts"). Names ending in
+    # _seed<N> are the same cut on another packing (scripts/validation/rock.py averages them).
+    for k, bed, travel in ((5, "long_shallow_seed4", 0.024), (10, "long_shallow_seed4", 0.024),
+                           (20, "long_mid_seed4", 0.020)):
+        runs[f"d{k}R_long_seed4"] = cut(k, bed, travel, V / 10)
     return runs
 
 
@@ -94,7 +103,8 @@ def bed_surface(path):
 def prepare(a, name, length, height, common):
     bed = os.path.abspath(os.path.join(a.runs, f"bed_{name}.h5"))
     if not os.path.exists(bed):
-        sets = {**common, "particles.generate.region_hi": f"[{length}, {PERIOD}, {height}]",
+        seed = {"particles.generate.seed": BED_SEEDS[name]} if name in BED_SEEDS else {}
+        sets = {**common, **seed, "particles.generate.region_hi": f"[{length}, {PERIOD}, {height}]",
                 "walls[1].point": f"[{length}, 0, 0]", "domain.hi": f"[{length + 0.006}, {PERIOD}, {height + 0.025}]"}
         cut_runs.run(DECK, bed, sets, a.np, command="prepare")
     return bed, bed_surface(bed)

@@ -4,6 +4,7 @@ F_n = zeta eps w d, zeta = tan(rake + interface friction)) and the seed's transi
 depth (d/R about 33)."""
 import math
 import os
+import re
 import subprocess
 import sys
 
@@ -65,12 +66,14 @@ def rows(table, s, ci):
                       f"{r['fx_per_area'] / 1e6:.0f} MPa, {r['specific_energy'] / 1e6:.0f} MPa, {r['fz'] / r['fx']:.2f}",
                       "-", "-", "reported", False)
         return
+    s = _packing_means(s)
     # The depths of the depth series (any subset of the sweep: the rows of a series or a
     # depth that was not run are left out).
     series = {f"d{k}R{key}" for key, _, _ in SPEEDS for k in range(1, 100)}
     depths = sorted({r["d_over_R"] for n, r in s.items() if n in series})
     for k in depths:
-        at = sorted((u, s[f"d{k}R{key}"]["fx_per_area"], label) for key, u, label in SPEEDS if f"d{k}R{key}" in s)
+        at = sorted((u, s[f"d{k}R{key}"]["fx_per_area"], label + _packings(s[f"d{k}R{key}"]))
+                    for key, u, label in SPEEDS if f"d{k}R{key}" in s)
         u0, slow, label0 = at[0]
         slowest_only = len(at) == 1 and u0 < sweep.V
         err, verdict = _within(slow, UCS, 0.25) if len(at) > 1 or slowest_only else ("-", "reported")
@@ -93,6 +96,8 @@ def rows(table, s, ci):
             continue
         d = np.array(ks, float) * sweep.R
         a, b, r2 = _fit(d, np.array([s[f"d{k}R{key}"]["fx"] for k in ks]))
+        if any(s[f"d{k}R{key}"].get("packings", 1) > 1 for k in ks):
+            label += " (the means over the packings run)"
         table.add("rock_pdc_cut", f"F_x vs d, {label}, d = {ks[0]}R-{ks[-1]}R: R^2 of the line (intercept {b:.0f} N)",
                   f"{r2:.3f}", "> 0.98", f"{r2 - 0.98:+.3f}", "pass" if r2 > 0.98 else "FAIL", False)
         err, verdict = _within(a / sweep.PERIOD, UCS, 0.25)
@@ -111,6 +116,25 @@ def rows(table, s, ci):
         table.add("rock_pdc_cut", f"d = 10R, {v:g} m/s: 5 MPa of water (500 m) over dry: -F_x, cracks per mm",
                   f"{wet['fx'] / dry['fx']:.2f}, {wet['cracks_per_mm'] / dry['cracks_per_mm']:.2f}",
                   "> 1 (seed: larger force, more cracks)", "-", "reported", False)
+
+
+def _packing_means(s):
+    """The sweep's runs with each cut's runs on other packings (the same name ending in
+    _seed<N>) averaged into it: -F_x, F_z and what is per area or per mm. 'packings'
+    counts them."""
+    groups = {}
+    for name, r in s.items():
+        groups.setdefault(re.sub(r"_seed\d+$", "", name), []).append(r)
+    out = {}
+    for name, rs in groups.items():
+        out[name] = dict(rs[0], packings=len(rs))
+        for k in ("fx", "fz", "fx_per_area", "specific_energy", "cracks_per_mm"):
+            out[name][k] = float(np.mean([r[k] for r in rs]))
+    return out
+
+
+def _packings(r):
+    return f" (mean of {r['packings']} packings)" if r.get("packings", 1) > 1 else ""
 
 
 def _within(value, ref, tol):
