@@ -35,8 +35,9 @@ def runs(a, size, load):
     """Runs (or, with --reuse, reads) the sweep's depth cuts into RUNS/rock_pdc_cut."""
     folder = os.path.join(a.runs, "rock_pdc_cut")
     summary = os.path.join(folder, "summary.json")
-    series = tuple(key for key, _, _ in SPEEDS)
-    names = [n for n in sweep.run_list(size) if n.startswith("d") and ("_" not in n or n.endswith(series[1:]))]
+    series = tuple(key for key, _, _ in SPEEDS)[1:]
+    names = [n for n in sweep.run_list(size)
+             if n.startswith("d") and ("_" not in n or re.sub(r"_seed\d+$", "", n).endswith(series))]
     if not (a.reuse and os.path.exists(summary)):
         subprocess.run([sys.executable, SWEEP, "--runs", folder, "--np", str(a.np), "--size", size, "--only", *names],
                        check=True)

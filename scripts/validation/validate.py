@@ -6,16 +6,17 @@ reference value, error, verdict).
     validate.py [--size full|ci] [--runs out/validation] [--np 2] [--doc doc/validation.md]
                 [--reuse] [--cases sand rock]
 
---size full runs the cases at their default resolution (about 2 hours on 2 cores) and,
-with --doc, rewrites that page. --size ci runs the CI-sized versions (a small bed, a
-short cut; about 2 min). Either way the exit code is 1 if a ratio test fails: the
-speed doubling of the non-cavitating force, the speed independence and head scaling of
-the cavitating force. The comparisons with the formulas' absolute values are reported
-with their verdicts; at CI size they are reported only (the small bed is far from the
-formulas' steady cut). --reuse takes the runs already in RUNS (their summary.json).
---cases picks the cases' rows (default all): sand (cases/sand_blade, RUNS/sand_blade),
-rock (cases/rock_pdc_cut/sweep.py, RUNS/rock_pdc_cut), clay (cases/clay_blade/cohesive.yaml,
-RUNS/clay_blade/cohesive; full size only).
+--size full runs the cases at their default resolution (about 3 hours on 2 cores, 80 min
+of it the quasi-static rock cuts) and, with --doc, rewrites that page. --size ci runs
+the CI-sized versions (a small bed, a short cut; about 2 min). Either way the exit code
+is 1 if a ratio test fails: the speed doubling of the non-cavitating force, the speed
+independence and head scaling of the cavitating force. The comparisons with the
+formulas' absolute values are reported with their verdicts; at CI size they are reported
+only (the small bed is far from the formulas' steady cut). --reuse takes the runs
+already in RUNS (their summary.json). --cases picks the cases' rows (default all): sand
+(cases/sand_blade, RUNS/sand_blade), rock (cases/rock_pdc_cut/sweep.py,
+RUNS/rock_pdc_cut), clay (cases/clay_blade/cohesive.yaml, RUNS/clay_blade/cohesive; full
+size only).
 """
 import argparse
 import datetime
