@@ -6,10 +6,10 @@ rock_pdc_cut sweep (README.md has the commands).
 
 Reads RUNS/summary.json (sweep.py). Top: the mean -F_x over the second half of each cut
 against d/R, at 0.5, 0.25 and 0.1 m/s and the 20-24 mm cuts at 0.05 m/s (on two
-packings), with the reference UCS w d; the 5 MPa cuts as squares. Middle: F_x/(w d)
-against d/R over the UCS. Bottom: the broken bonds against the cut length (the seed's
-crack count) of the 10R cuts (dry, 5 MPa, speeds, rake 40 deg, joint set) and of the
-long cuts. Prints the table of README.md "What it shows".
+packings, and their mean), with the reference UCS w d; the 5 MPa cuts as squares.
+Middle: F_x/(w d) against d/R over the UCS. Bottom: the broken bonds against the cut
+length (the seed's crack count) of the 10R cuts (dry, 5 MPa, speeds, rake 40 deg, joint
+set) and of the long cuts. Prints the table of README.md "What it shows".
 """
 import argparse
 import json
@@ -55,6 +55,12 @@ def main():
             continue
         ax_f.plot(ks, [s[f"d{k}R{key}"]["fx"] for k in ks], style, label=label)
         ax_e.plot(ks, [s[f"d{k}R{key}"]["fx_per_area"] / UCS for k in ks], style, label=label)
+    both = [k for k in depth if f"d{k}R_long" in s and f"d{k}R_long_seed4" in s]
+    if both:  # what scripts/validation/rock.py compares: the mean over the packings
+        mean = {q: [np.mean([s[f"d{k}R_long"][q], s[f"d{k}R_long_seed4"][q]]) for k in both]
+                for q in ("fx", "fx_per_area")}
+        ax_f.plot(both, mean["fx"], "k:", marker="x", label="0.05 m/s, the packings' mean")
+        ax_e.plot(both, np.array(mean["fx_per_area"]) / UCS, "k:", marker="x", label="the packings' mean")
     wet = [(r["d_over_R"], r) for n, r in s.items() if n.endswith("_5MPa")]
     if wet:
         ax_f.plot([k for k, _ in wet], [r["fx"] for _, r in wet], "ks", mfc="none", label="5 MPa (500 m), 0.5 m/s")
@@ -65,7 +71,7 @@ def main():
     ax_f.axvline(33, color="grey", ls="--", lw=0.8)
     ax_f.text(33, ax_f.get_ylim()[1] * 0.9, " seed's transition", color="grey", fontsize=8)
     for name in ("d10R", "d10R_v0.25", "d10R_v0.1", "d10R_v0.05", "d10R_5MPa", "d10R_rake40", "d10R_joint60",
-                 "d5R_long", "d10R_long", "d20R_long", "d5R_long_seed4", "d10R_long_seed4"):
+                 "d5R_long", "d10R_long", "d20R_long", "d5R_long_seed4", "d10R_long_seed4", "d20R_long_seed4"):
         if name in s:
             ax_c.plot(np.array(s[name]["cut_length"]) * 1e3, s[name]["cracks"], label=name)
     dress(ax_f, "depth of cut d / R", "mean -F_x, second half [N]")
