@@ -25,10 +25,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts", "plot"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts", "validation"))
+import rock  # noqa: E402
 import sweep  # noqa: E402
 from cut_series import dress, save  # noqa: E402
 
-UCS = 120.5e6  # calibrated pfc_seed_rock (cases/lab/README.md)
+UCS = rock.UCS
 
 
 def main():
@@ -55,12 +57,13 @@ def main():
             continue
         ax_f.plot(ks, [s[f"d{k}R{key}"]["fx"] for k in ks], style, label=label)
         ax_e.plot(ks, [s[f"d{k}R{key}"]["fx_per_area"] / UCS for k in ks], style, label=label)
-    both = [k for k in depth if f"d{k}R_long" in s and f"d{k}R_long_seed4" in s]
-    if both:  # what scripts/validation/rock.py compares: the mean over the packings
-        mean = {q: [np.mean([s[f"d{k}R_long"][q], s[f"d{k}R_long_seed4"][q]]) for k in both]
-                for q in ("fx", "fx_per_area")}
-        ax_f.plot(both, mean["fx"], "k:", marker="x", label="0.05 m/s, the packings' mean")
-        ax_e.plot(both, np.array(mean["fx_per_area"]) / UCS, "k:", marker="x", label="the packings' mean")
+    means = rock.packing_means(s)  # what the validation compares
+    both = [k for k in depth if means.get(f"d{k}R_long", {}).get("packings", 1) > 1]
+    if both:
+        ax_f.plot(both, [means[f"d{k}R_long"]["fx"] for k in both], "k:", marker="x",
+                  label="0.05 m/s, the packings' mean")
+        ax_e.plot(both, [means[f"d{k}R_long"]["fx_per_area"] / UCS for k in both], "k:", marker="x",
+                  label="the packings' mean")
     wet = [(r["d_over_R"], r) for n, r in s.items() if n.endswith("_5MPa")]
     if wet:
         ax_f.plot([k for k, _ in wet], [r["fx"] for _, r in wet], "ks", mfc="none", label="5 MPa (500 m), 0.5 m/s")

@@ -17,6 +17,7 @@ import argparse
 import json
 import math
 import os
+import re
 import sys
 
 import numpy as np
@@ -41,12 +42,11 @@ JOINT = ("[{name: joint60, dip: 60, dip_direction: 90, spacing: 2.0e-3, count: 4
          "shear_strength: 10.0e6, friction: 0.25}]")
 
 # Beds: (length, height) of the generate region [m].
+# A bed or run name ending in _seed<N> is the same on another packing: the generator's seed N
+# instead of the deck's (packing()).
 BEDS = {"full": {"shallow": (0.022, 0.015), "mid": (0.024, 0.020), "deep": (0.030, 0.027),
-                  "long_shallow": (0.038, 0.015), "long_shallow_seed4": (0.038, 0.015), "long_mid": (0.040, 0.020),
-                  "long_mid_seed4": (0.040, 0.020)},
+                  "long_shallow": (0.038, 0.015), "long_mid": (0.040, 0.020)},
         "ci": {"ci": (0.010, 0.008)}}
-# Beds packed from another seed than the deck's (a second packing of the same bed).
-BED_SEEDS = {"long_shallow_seed4": 4, "long_mid_seed4": 4}
 # The depth cuts run at the case's speed V and at V / 2: with the mass scaling, F/(w d)
 # falls with the speed (README.md "Mass scaling").
 V = 0.5
@@ -79,15 +79,25 @@ def run_list(size):
     # it shows": one chip more or less moves an 8 mm cut's mean by 30-50%).
     # At 20R the chips pushed ahead of the cutter reached the end wall past 20 mm (-F_x rose
     # from 5-7 kN to 22-33 kN over the last 4 mm of a 24 mm cut): it stops at 20 mm.
-    for k, bed, travel in ((5, "long_shallow", 0.024), (10, "long_shallow", 0.024), (20, "long_mid", 0.020)):
-        runs[f"d{k}R_long"] = cut(k, bed, travel, V / 10)
-    # The long cuts on a second packing: on the first, a slab of the bed came off over
-    # 8-18 mm of the 5R and 10R cuts (README.md "Quasi-static long cuts"). Names ending in
-    # _seed<N> are the same cut on another packing (scripts/validation/rock.py averages them).
-    for k, bed, travel in ((5, "long_shallow_seed4", 0.024), (10, "long_shallow_seed4", 0.024),
-                           (20, "long_mid_seed4", 0.020)):
-        runs[f"d{k}R_long_seed4"] = cut(k, bed, travel, V / 10)
+    # Each on a second packing too: on the first, a slab of the bed came off over 8-18 mm of
+    # the 5R and 10R cuts (README.md "Quasi-static long cuts"); scripts/validation/rock.py
+    # averages a cut's packings.
+    for packing_suffix in ("", "_seed4"):
+        for k, bed, travel in ((5, "long_shallow", 0.024), (10, "long_shallow", 0.024), (20, "long_mid", 0.020)):
+            runs[f"d{k}R_long{packing_suffix}"] = cut(k, bed + packing_suffix, travel, V / 10)
     return runs
+
+
+def packing(name):
+    """(the name without a trailing _seed<N>, N or None): which bed or cut a name is, and on
+    which packing."""
+    m = re.fullmatch(r"(.*)_seed(\d+)", name)
+    return (m.group(1), int(m.group(2))) if m else (name, None)
+
+
+def bed_size(size, name):
+    """(length, height) of a bed, the same on every packing."""
+    return BEDS[size][packing(name)[0]]
 
 
 def bed_surface(path):
@@ -100,11 +110,13 @@ def bed_surface(path):
     return float(lo[above[0]])
 
 
-def prepare(a, name, length, height, common):
+def prepare(a, name, common):
     bed = os.path.abspath(os.path.join(a.runs, f"bed_{name}.h5"))
     if not os.path.exists(bed):
-        seed = {"particles.generate.seed": BED_SEEDS[name]} if name in BED_SEEDS else {}
-        sets = {**common, **seed, "particles.generate.region_hi": f"[{length}, {PERIOD}, {height}]",
+        length, height = bed_size(a.size, name)
+        seed = packing(name)[1]
+        sets = {**common, **({"particles.generate.seed": seed} if seed is not None else {}),
+                "particles.generate.region_hi": f"[{length}, {PERIOD}, {height}]",
                 "walls[1].point": f"[{length}, 0, 0]", "domain.hi": f"[{length + 0.006}, {PERIOD}, {height + 0.025}]"}
         cut_runs.run(DECK, bed, sets, a.np, command="prepare")
     return bed, bed_surface(bed)
@@ -160,11 +172,11 @@ def main():
         if a.only and name not in a.only:
             continue
         if spec["bed"] not in beds:
-            beds[spec["bed"]] = prepare(a, spec["bed"], *BEDS[a.size][spec["bed"]], common)
+            beds[spec["bed"]] = prepare(a, spec["bed"], common)
         bed, surface = beds[spec["bed"]]
         d, b = spec["d"] * R, math.radians(spec["rake"])
         start = GAP + d * math.tan(b)
-        length = BEDS[a.size][spec["bed"]][0]
+        length = bed_size(a.size, spec["bed"])[0]
         sets = {**common, "particles.source": "file", "particles.file": bed,
                 "domain.hi": f"[{length + 0.006}, {PERIOD}, {surface + 0.025}]", "walls[1].point": f"[{length}, 0, 0]",
                 "tools[0].edge": f"[{-start}, {PERIOD / 2}, {surface - d}]", "tools[0].angle": 90 + spec["rake"],

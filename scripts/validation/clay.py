@@ -132,7 +132,7 @@ def rows(table, runs, ci):
         return miedema.cohesive(g["alpha"], phi, g["delta"] if delta is None else delta, H_I, g["h_b"], g["width"], c,
                                 a=a, rho_b=RHO_B)[0]
 
-    fh = equilibrium(s)
+    fh = fh_cohesive = equilibrium(s)
     flow = miedema.flow_type(s["geometry"]["alpha"], c, H_I, s["geometry"]["width"])
     what = f"c {c / 1e3:.1f} kPa, phi {phi:.1f} deg (lab), delta {s['geometry']['delta']:.0f} deg"
     err = s["fx"] / fh - 1.0
@@ -151,9 +151,9 @@ def rows(table, runs, ci):
               f"{s['fx']:.3f} N (rows scatter {s['fx_sd']:.3f} N)", f"{fh:.3f} N", f"{100 * err:+.0f}%",
               ("pass" if abs(err) <= TOL else "FAIL") + " (30%)", False)
     f0 = runs["cohesive"]["fx"]
-    fh0 = equilibrium(runs["cohesive"])
     table.add("clay_blade (adhesive)", "what the adhesion adds: F_h(a) / F_h(0)", f"{s['fx'] / f0:.2f}",
-              f"{fh / fh0:.2f}", f"{100 * ((s['fx'] / f0) / (fh / fh0) - 1):+.0f}%", "reported", False)
+              f"{fh / fh_cohesive:.2f}", f"{100 * ((s['fx'] / f0) / (fh / fh_cohesive) - 1):+.0f}%", "reported",
+              False)
     stuck = equilibrium(s, delta=phi, a=c)
     table.add("clay_blade (adhesive)", "the same vs the equilibrium of a face that does not slip (the clay shears "
               "beside it: delta = phi, a = c)", f"{s['fx']:.3f} N", f"{stuck:.3f} N",

@@ -29,15 +29,15 @@ CI_BAND = (0.5, 4.0)
 # the rows name it. The long series is the slowest, so each depth's row compares it.
 SPEEDS = (("", sweep.V, f"{sweep.V:g} m/s"), ("_v0.25", sweep.V / 2, f"{sweep.V / 2:g} m/s"),
           ("_v0.1", sweep.V / 5, f"{sweep.V / 5:g} m/s"), ("_long", sweep.V / 10, f"{sweep.V / 10:g} m/s, 20-24 mm cuts"))
+# A run of one of those series: d<k>R and its suffix.
+_DEPTH_SERIES = re.compile(r"d\d+R(" + "|".join(re.escape(key) for key, _, _ in SPEEDS) + ")")
 
 
 def runs(a, size, load):
     """Runs (or, with --reuse, reads) the sweep's depth cuts into RUNS/rock_pdc_cut."""
     folder = os.path.join(a.runs, "rock_pdc_cut")
     summary = os.path.join(folder, "summary.json")
-    series = tuple(key for key, _, _ in SPEEDS)[1:]
-    names = [n for n in sweep.run_list(size)
-             if n.startswith("d") and ("_" not in n or re.sub(r"_seed\d+$", "", n).endswith(series))]
+    names = [n for n in sweep.run_list(size) if _DEPTH_SERIES.fullmatch(sweep.packing(n)[0])]
     if not (a.reuse and os.path.exists(summary)):
         subprocess.run([sys.executable, SWEEP, "--runs", folder, "--np", str(a.np), "--size", size, "--only", *names],
                        check=True)
@@ -67,11 +67,10 @@ def rows(table, s, ci):
                       f"{r['fx_per_area'] / 1e6:.0f} MPa, {r['specific_energy'] / 1e6:.0f} MPa, {r['fz'] / r['fx']:.2f}",
                       "-", "-", "reported", False)
         return
-    s = _packing_means(s)
+    s = packing_means(s)
     # The depths of the depth series (any subset of the sweep: the rows of a series or a
     # depth that was not run are left out).
-    series = {f"d{k}R{key}" for key, _, _ in SPEEDS for k in range(1, 100)}
-    depths = sorted({r["d_over_R"] for n, r in s.items() if n in series})
+    depths = sorted({r["d_over_R"] for n, r in s.items() if _DEPTH_SERIES.fullmatch(n)})
     for k in depths:
         at = sorted((u, s[f"d{k}R{key}"]["fx_per_area"], label + _packings(s[f"d{k}R{key}"]))
                     for key, u, label in SPEEDS if f"d{k}R{key}" in s)
@@ -119,13 +118,12 @@ def rows(table, s, ci):
                   "> 1 (seed: larger force, more cracks)", "-", "reported", False)
 
 
-def _packing_means(s):
-    """The sweep's runs with each cut's runs on other packings (the same name ending in
-    _seed<N>) averaged into it: -F_x, F_z and what is per area or per mm. 'packings'
-    counts them."""
+def packing_means(s):
+    """The sweep's runs with each cut's runs on other packings (sweep.packing) averaged into
+    it: -F_x, F_z and what is per area or per mm. 'packings' counts them."""
     groups = {}
     for name, r in s.items():
-        groups.setdefault(re.sub(r"_seed\d+$", "", name), []).append(r)
+        groups.setdefault(sweep.packing(name)[0], []).append(r)
     out = {}
     for name, rs in groups.items():
         out[name] = dict(rs[0], packings=len(rs))
