@@ -23,7 +23,7 @@ namespace kerf {
 namespace {
 
 /// particles.generate.fine: the band must lie in the region, be at least 4 fine radii
-/// wide, and hold finer grains than the rest.
+/// wide, and hold finer grains than the rest (or the same ones).
 void read_fine_band(const DeckView& f, GenerateSpec& spec) {
   if (!f.has("region_lo") && !f.has("region_hi")) return;
   for (const char* key : {"region_lo", "region_hi", "radius_min", "radius_max"})
@@ -37,10 +37,15 @@ void read_fine_band(const DeckView& f, GenerateSpec& spec) {
   if (b.radius_max < b.radius_min)
     throw InputError(f.key_path("radius_max"),
                      "must be >= radius_min (" + std::to_string(b.radius_min) + " m)");
-  if (b.radius_max > spec.radius_min)
+  // The region's own radii are allowed too: a fully fine bed placed band first, whose band
+  // starts from the very spheres of the graded bed of the same seed (the control that
+  // isolates what the coarse layer changes).
+  const bool same_grains = b.radius_min == spec.radius_min && b.radius_max == spec.radius_max;
+  if (b.radius_max > spec.radius_min && !same_grains)
     throw InputError(f.key_path("radius_max"),
                      std::to_string(b.radius_max) + " m is not below the region's radius_min (" +
-                         std::to_string(spec.radius_min) + " m): the band holds the finer grains");
+                         std::to_string(spec.radius_min) +
+                         " m): the band holds the finer grains (or the region's own radii)");
   for (int d = 0; d < 3; ++d) {
     if (!(b.hi[d] - b.lo[d] >= 4.0 * b.radius_max))
       throw InputError(f.key_path("region_hi"),

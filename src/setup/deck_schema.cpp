@@ -243,7 +243,12 @@ void declare_particles(Section& root) {
       .unit_("m")
       .positive()
       .doc_("smallest fine radius (required with the band)");
-  f.param("radius_max", Type::Real).unit_("m").positive().doc_("largest fine radius (>= radius_min)");
+  f.param("radius_max", Type::Real)
+      .unit_("m")
+      .positive()
+      .doc_(
+          "largest fine radius (>= radius_min, <= the region's radius_min; or both fine radii the "
+          "region's own: a fully fine bed placed band first)");
   Section& c = p.record("clump",
                         "Rigid clumps for grain shape: at the start of a fresh run each initial sphere "
                         "becomes a clump inscribed in it, at a random orientation (doc/physics.md "

@@ -85,5 +85,26 @@ TEST(SampleGenerator, PlacementIsDeterministicForASeed) {
   }
 }
 
+TEST(SampleGenerator, BandOfTheRegionsOwnGrainsStartsFromTheGradedBedsSpheres) {
+  // The control of a graded bed: the same band, but the region's grains are the band's.
+  const GenerateSpec graded = graded_bed();
+  GenerateSpec fine = graded;
+  fine.radius_min = graded.fine.radius_min;
+  fine.radius_max = graded.fine.radius_max;
+  const auto band = sphere_counts_for_porosity(graded)[0];
+  ASSERT_EQ(sphere_counts_for_porosity(fine)[0], band);
+  const auto g = place_spheres(graded, 0.5), f = place_spheres(fine, 0.5);
+  ASSERT_GT(f.size(), g.size());  // the layer below holds more, smaller grains
+  for (std::int64_t i = 0; i < band; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    EXPECT_EQ(f[k].x, g[k].x) << "band sphere " << i;
+    EXPECT_EQ(f[k].radius, g[k].radius) << "band sphere " << i;
+  }
+  for (std::size_t k = static_cast<std::size_t>(band); k < f.size(); ++k) {
+    EXPECT_LT(f[k].x.z(), 0.015);
+    EXPECT_LE(f[k].radius, 1.1e-3);
+  }
+}
+
 }  // namespace
 }  // namespace kerf
