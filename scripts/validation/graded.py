@@ -1,0 +1,196 @@
+#!/usr/bin/env python3
+"""Graded beds against fully fine ones: the same cut on a bed of the case's grains
+everywhere and on a bed whose grains are coarse below a fine band the tool passes
+through (`particles.generate.fine`, doc/physics.md "Graded beds").
+
+    graded.py [--case sand|rock] [--runs out/graded_<case>] [--seeds N ...] [--np 1]
+              [--jobs 2] [--variants fine banded graded] [--set key=value ...]
+
+Per packing seed, three beds:
+  fine     the case's grains everywhere (what the graded bed is measured against);
+  banded   the same grains, but placed band first, as the graded bed is: its band starts
+           from the graded bed's very spheres, so the pair differs only in the layer
+           below (the generator draws the band's spheres first, from the same seed);
+  graded   coarse grains (twice the radius) below the band.
+sand: the sand_blade bed (45 mm deep), the band from z = 15 mm (10 mm below the case's
+cutting edge) up, dry and wet (water at 0 m), 0.4 m/s over 20 mm.
+rock: the rock_linear_cut bed deepened to 55 mm so that the cut (20 mm, at 2000 m)
+leaves a layer alone: the crushed zone reaches 12.7 mm below the cutting line on the
+case's 35 mm bed (its README), the band starts 17 mm below it. The slab is 20 mm wide, not
+the case's 10 mm: a periodic axis must hold 3 interaction ranges of the coarse grains.
+The bonds are made at the start of each cut, as when the case generates its bed in the
+run; the cut is the case's 32 mm.
+Each bed is prepared first (`kerf prepare`) and the cutting edge set the case's cut depth
+below that bed's own surface: a coarse layer packs looser against the floor than the fine
+grains (a wall effect over a larger share of its thickness), so the graded bed settles
+higher (rock: 3 mm) and a fixed edge would cut it deeper. Every run keeps the fully fine
+bed's pressure cells and kernel, so the beds differ in their grains only.
+RUNS/summary.json holds the means over the second half of the travel; the rows give
+grains, -F_x and its change against the banded and the fine bed of the same seed and
+condition, and the wall time. Runs already in RUNS are read, not run again.
+"""
+import argparse
+import concurrent.futures
+import csv
+import json
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import cut_runs  # noqa: E402
+
+sys.path.insert(0, os.path.join(HERE, "..", "plot"))
+from cut_series import solid_layers  # noqa: E402
+
+CASES = os.path.join(HERE, "..", "..", "cases")
+APPROACH = 0.001
+VARIANTS = ("fine", "banded", "graded")
+
+
+def band_sets(lo, hi, rmin, rmax):
+    return {"particles.generate.fine.region_lo": lo, "particles.generate.fine.region_hi": hi,
+            "particles.generate.fine.radius_min": rmin, "particles.generate.fine.radius_max": rmax}
+
+
+CASE = {
+    "sand": {
+        "deck": os.path.join(CASES, "sand_blade", "case.yaml"), "seeds": [7, 8],
+        "edge": (-0.001, 0.015), "cut_depth": 0.02,
+        "radii": (0.9e-3, 1.1e-3), "band": ("[0, 0, 0.015]", "[0.10, 0.03, 0.045]"),
+        # the fine bed's cells (3 diameters) and kernel (2 diameters)
+        "sets": {"particles.generate.region_hi": "[0.10, 0.03, 0.045]", "fluid.cell_size": 0.006, "fluid.kernel_width": 0.004, "tools[0].velocity": "[0.4,0,0]",
+                 "time.duration": (0.02 + APPROACH) / 0.4},
+        "conditions": {"dry": {"fluid.mode": "off"}, "wet": {}},
+    },
+    "rock": {
+        "deck": os.path.join(CASES, "rock_linear_cut", "case.yaml"), "seeds": [3, 4],
+        "edge": (-0.002, 0.01), "cut_depth": 0.02,
+        "radii": (1.125e-3, 1.375e-3), "band": ("[0, 0, 0.017]", "[0.06, 0.02, 0.055]"),
+        # cells of at least 2 of the graded bed's mean diameters (5.25 mm), the same in all
+        # three: 5.6 x 6.7 x 5.6 mm; the kernel of the fine bed (2 diameters)
+        "sets": {"fluid.water_depth": 2000, "domain.hi": "[0.07, 0.02, 0.09]",
+                 "particles.generate.region_hi": "[0.06, 0.02, 0.055]", "tools[0].width": 0.021,
+                 "fluid.cell_size": 0.0053, "fluid.kernel_width": 0.005},
+        "conditions": {"2000m": {}},
+        "crushed_zone": True,
+    },
+}
+
+
+def crushed_zone(folder, travel, cut_line, band_lo):
+    """Bonds broken below the cutting line whose x lies in the second half of the travel
+    (cases/rock_linear_cut/README.md "Crushed zone"): depth95 below the line, the deepest,
+    and how many broke below the band's floor (in what is the coarse layer when graded)."""
+    path = os.path.join(folder, "cracks.csv")
+    below = []
+    if os.path.exists(path):
+        with open(path) as f:
+            below = [cut_line - float(r["z"]) for r in csv.DictReader(f) if travel / 2 < float(r["x"]) <= travel]
+    below = sorted(d for d in below if d > 0)
+    depth95 = below[min(len(below) - 1, int(0.95 * len(below)))] if below else 0.0
+    return {"crushed_depth95": depth95, "crushed_deepest": below[-1] if below else 0.0,
+            "breaks_below_band": sum(d > cut_line - band_lo for d in below)}
+
+
+def variant_sets(case, variant):
+    rmin, rmax = case["radii"]
+    if variant == "fine":
+        return {}
+    band = band_sets(*case["band"], rmin, rmax)
+    if variant == "banded":
+        return band
+    # contact.skin as a bed generated in the run would get it (0.1 of the region's radii):
+    # read from a file it follows the fine grains, and the coarse grains' bonds reach farther
+    return {**band, "particles.generate.radius_min": 2 * rmin, "particles.generate.radius_max": 2 * rmax,
+            "contact.skin": 0.2 * (rmin + rmax)}
+
+
+def bed_surface(bed, band_lo, region_top):
+    """Height of a flat bed at the band's bulk solid fraction holding the same solid above
+    the band's middle z0 (layers of 0.5 mm by grain centres; the bulk from 3 mm above the
+    band's floor to z0; grains more than 5 mm above the region, flung in the settling, left
+    out). A mean over the surface's roughness, where a threshold on the layers' profile
+    would pick one rough layer."""
+    lower, layer, _ = solid_layers(bed, 5e-4)
+    z0 = 0.5 * (band_lo + region_top)
+    bulk = [v for z, v in zip(lower, layer) if band_lo + 0.003 <= z < z0]
+    above = sum(v for z, v in zip(lower, layer) if z0 <= z < region_top + 0.005)
+    return z0 + above / (sum(bulk) / len(bulk)) * 5e-4
+
+
+def one_run(case, runs, seed, variant, condition, common, ranks):
+    """Prepares the bed unless RUNS holds it, sets the edge the cut depth below its
+    surface, runs the cut unless RUNS holds it, and returns (name, summary)."""
+    bed_sets = {"particles.generate.seed": seed, **variant_sets(case, variant)}
+    bed = os.path.abspath(os.path.join(runs, f"s{seed}_{variant}_bed.h5"))
+    if not os.path.exists(bed):
+        cut_runs.run(case["deck"], bed, {**case["sets"], **bed_sets, **common}, ranks, command="prepare")
+    band_lo = float(case["band"][0].strip("[]").split(",")[2])
+    region_top = float(case["sets"]["particles.generate.region_hi"].strip("[]").split(",")[2])
+    surface = bed_surface(bed, band_lo, region_top)
+    edge = (*case["edge"], surface - case["cut_depth"])
+    run_sets = {**case["sets"], **bed_sets, **case["conditions"][condition], **common,
+                "particles.source": "file", "particles.file": bed, "tools[0].edge": "[{}, {}, {}]".format(*edge)}
+    name = f"s{seed}_{variant}_{condition}"
+    folder = os.path.join(runs, name)
+    if not os.path.exists(os.path.join(folder, "command.txt")):
+        cut_runs.run(case["deck"], folder, run_sets, ranks)
+    s = cut_runs.cut_summary(folder)
+    # the mean past the first 2 mm too (as slab.py gives it): the rock's chips are 3-5 mm
+    s["fx_past_2mm"] = cut_runs.cut_summary(folder, start=0.002 / s["travel"])["fx"]
+    with open(os.path.join(folder, "run.json")) as f:
+        info = json.load(f)["run"]
+    s.update(seed=seed, variant=variant, condition=condition, particles=info.get("particles", 0),
+             wall_seconds=info["wall_seconds"], bed_surface=surface, cutting_line=edge[2])
+    if case.get("crushed_zone"):
+        s.update(crushed_zone(folder, s["travel"], edge[2], band_lo))
+    return name, s
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--case", choices=sorted(CASE), default="rock")
+    ap.add_argument("--runs")
+    ap.add_argument("--seeds", type=int, nargs="+")
+    ap.add_argument("--np", type=int, default=1, help="ranks per run")
+    ap.add_argument("--jobs", type=int, default=2, help="runs at once")
+    ap.add_argument("--variants", nargs="+", choices=VARIANTS, default=list(VARIANTS))
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    a = ap.parse_args()
+    case = CASE[a.case]
+    runs = a.runs or os.path.join("out", f"graded_{a.case}")
+    os.makedirs(runs, exist_ok=True)
+    common = dict(s.split("=", 1) for s in a.set)
+    jobs = [(seed, v, c) for seed in a.seeds or case["seeds"] for c in case["conditions"] for v in a.variants]
+    out = {}
+    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        futures = [pool.submit(one_run, case, runs, *j, common, a.np) for j in jobs]
+        failed = []
+        for f in concurrent.futures.as_completed(futures):
+            try:
+                name, s = f.result()
+            except RuntimeError as e:  # the others go on; the script fails at the end
+                failed.append(str(e))
+                print(e, file=sys.stderr, flush=True)
+                continue
+            out[name] = s
+            print(f"{name}: -F_x {s['fx']:.4g} N, {s['particles']} grains, {s['wall_seconds']:.0f} s", flush=True)
+    for s in out.values():
+        for ref_variant in ("banded", "fine"):
+            ref = out.get(f"s{s['seed']}_{ref_variant}_{s['condition']}")
+            if ref and ref is not s:
+                for key in ("fx", "fx_past_2mm", "particles", "wall_seconds"):
+                    s[f"{key}_change_vs_{ref_variant}"] = s[key] / ref[key] - 1.0
+    cut_runs.save(os.path.join(runs, "summary.json"), dict(sorted(out.items())))
+    for name, s in sorted(out.items()):
+        change = "".join(f", {100 * s[f'fx_change_vs_{v}']:+.1f}% against {v}" for v in ("banded", "fine")
+                         if f"fx_change_vs_{v}" in s)
+        print(f"{name}: {s['particles']} grains, surface {1e3 * s['bed_surface']:.2f} mm, -F_x {s['fx']:.4g} N"
+              f"{change}, wall {s['wall_seconds']:.0f} s")
+    if failed:
+        sys.exit(f"{len(failed)} of {len(jobs)} runs failed")
+
+
+if __name__ == "__main__":
+    main()
