@@ -4,7 +4,8 @@ everywhere and on a bed whose grains are coarse below a fine band the tool passe
 through (`particles.generate.fine`, doc/physics.md "Graded beds").
 
     graded.py [--case sand|rock] [--runs out/graded_<case>] [--seeds N ...] [--np 1]
-              [--jobs 2] [--variants fine banded graded] [--set key=value ...]
+              [--jobs 2] [--variants fine banded graded] [--conditions C ...]
+              [--set key=value ...]
 
 Per packing seed, three beds:
   fine     the case's grains everywhere (what the graded bed is measured against);
@@ -21,9 +22,8 @@ the case's 10 mm: a periodic axis must hold 3 interaction ranges of the coarse g
 The bonds are made at the start of each cut, as when the case generates its bed in the
 run; the cut is the case's 32 mm.
 Each bed is prepared first (`kerf prepare`) and the cutting edge set the case's cut depth
-below that bed's own surface: a coarse layer packs looser against the floor than the fine
-grains (a wall effect over a larger share of its thickness), so the graded bed settles
-higher (rock: 3 mm) and a fixed edge would cut it deeper. Every run keeps the fully fine
+below that bed's own surface (`bed_surface`): the graded rock beds settled 0.8 and 2.9 mm
+higher than their banded twins, where a fixed edge would cut them deeper. Every run keeps the fully fine
 bed's pressure cells and kernel, so the beds differ in their grains only.
 RUNS/summary.json holds the means over the second half of the travel; the rows give
 grains, -F_x and its change against the banded and the fine bed of the same seed and
@@ -62,6 +62,9 @@ CASE = {
         "sets": {"particles.generate.region_hi": "[0.10, 0.03, 0.045]", "fluid.cell_size": 0.006, "fluid.kernel_width": 0.004, "tools[0].velocity": "[0.4,0,0]",
                  "time.duration": (0.02 + APPROACH) / 0.4},
         "conditions": {"dry": {"fluid.mode": "off"}, "wet": {}},
+        # the fine grains settled into the coarse layer's pores make its top cells denser
+        # (porosity 0.30): kerf's coupling limit there is 7 steps
+        "graded_wet": {"fluid.coupling_interval": 7},
     },
     "rock": {
         "deck": os.path.join(CASES, "rock_linear_cut", "case.yaml"), "seeds": [3, 4],
@@ -130,7 +133,8 @@ def one_run(case, runs, seed, variant, condition, common, ranks):
     region_top = float(case["sets"]["particles.generate.region_hi"].strip("[]").split(",")[2])
     surface = bed_surface(bed, band_lo, region_top)
     edge = (*case["edge"], surface - case["cut_depth"])
-    run_sets = {**case["sets"], **bed_sets, **case["conditions"][condition], **common,
+    run_sets = {**case["sets"], **bed_sets, **case["conditions"][condition],
+                **(case.get("graded_wet", {}) if variant == "graded" and condition != "dry" else {}), **common,
                 "particles.source": "file", "particles.file": bed, "tools[0].edge": "[{}, {}, {}]".format(*edge)}
     name = f"s{seed}_{variant}_{condition}"
     folder = os.path.join(runs, name)
@@ -156,13 +160,18 @@ def main():
     ap.add_argument("--np", type=int, default=1, help="ranks per run")
     ap.add_argument("--jobs", type=int, default=2, help="runs at once")
     ap.add_argument("--variants", nargs="+", choices=VARIANTS, default=list(VARIANTS))
+    ap.add_argument("--conditions", nargs="+", help="of the case's (sand: dry wet; rock: 2000m); default all")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     a = ap.parse_args()
     case = CASE[a.case]
     runs = a.runs or os.path.join("out", f"graded_{a.case}")
     os.makedirs(runs, exist_ok=True)
     common = dict(s.split("=", 1) for s in a.set)
-    jobs = [(seed, v, c) for seed in a.seeds or case["seeds"] for c in case["conditions"] for v in a.variants]
+    conditions = a.conditions or list(case["conditions"])
+    unknown = sorted(set(conditions) - set(case["conditions"]))
+    if unknown:
+        ap.error(f"--conditions {' '.join(unknown)}: {a.case} has {', '.join(case['conditions'])}")
+    jobs = [(seed, v, c) for seed in a.seeds or case["seeds"] for c in conditions for v in a.variants]
     out = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
         futures = [pool.submit(one_run, case, runs, *j, common, a.np) for j in jobs]
