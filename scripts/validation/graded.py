@@ -93,7 +93,7 @@ def crushed_zone(folder, travel, cut_line, band_lo):
     below = sorted(d for d in below if d > 0)
     depth95 = below[min(len(below) - 1, int(0.95 * len(below)))] if below else 0.0
     return {"crushed_depth95": depth95, "crushed_deepest": below[-1] if below else 0.0,
-            "breaks_below_band": sum(d > cut_line - band_lo for d in below)}
+            "breaks_below_band": int(sum(d > cut_line - band_lo for d in below))}
 
 
 def variant_sets(case, variant):
@@ -119,7 +119,7 @@ def bed_surface(bed, band_lo, region_top):
     z0 = 0.5 * (band_lo + region_top)
     bulk = [v for z, v in zip(lower, layer) if band_lo + 0.003 <= z < z0]
     above = sum(v for z, v in zip(lower, layer) if z0 <= z < region_top + 0.005)
-    return z0 + above / (sum(bulk) / len(bulk)) * 5e-4
+    return float(z0 + above / (sum(bulk) / len(bulk)) * 5e-4)
 
 
 def one_run(case, runs, seed, variant, condition, common, ranks):
