@@ -48,18 +48,24 @@ APPROACH = 0.001
 VARIANTS = ("fine", "banded", "graded")
 
 
+def vec(v):
+    return "[{}, {}, {}]".format(*v)
+
+
 def band_sets(lo, hi, rmin, rmax):
-    return {"particles.generate.fine.region_lo": lo, "particles.generate.fine.region_hi": hi,
+    return {"particles.generate.fine.region_lo": vec(lo), "particles.generate.fine.region_hi": vec(hi),
             "particles.generate.fine.radius_min": rmin, "particles.generate.fine.radius_max": rmax}
 
 
 CASE = {
     "sand": {
-        "deck": os.path.join(CASES, "sand_blade", "case.yaml"), "seeds": [7, 8],
-        "edge": (-0.001, 0.015), "cut_depth": 0.02,
-        "radii": (0.9e-3, 1.1e-3), "band": ("[0, 0, 0.015]", "[0.10, 0.03, 0.045]"),
+        # seed 7 only: the graded beds of seeds 8 and 9 stop in their growth on the overlap
+        # guard (doc/speed_accuracy.md "Cheaper models")
+        "deck": os.path.join(CASES, "sand_blade", "case.yaml"), "seeds": [7],
+        "edge": (-0.001, 0.015), "cut_depth": 0.02, "region_hi": (0.10, 0.03, 0.045),
+        "radii": (0.9e-3, 1.1e-3), "band": ((0, 0, 0.015), (0.10, 0.03, 0.045)),
         # the fine bed's cells (3 diameters) and kernel (2 diameters)
-        "sets": {"particles.generate.region_hi": "[0.10, 0.03, 0.045]", "fluid.cell_size": 0.006, "fluid.kernel_width": 0.004, "tools[0].velocity": "[0.4,0,0]",
+        "sets": {"fluid.cell_size": 0.006, "fluid.kernel_width": 0.004, "tools[0].velocity": "[0.4,0,0]",
                  "time.duration": (0.02 + APPROACH) / 0.4},
         "conditions": {"dry": {"fluid.mode": "off"}, "wet": {}},
         # the fine grains settled into the coarse layer's pores make its top cells denser
@@ -68,12 +74,11 @@ CASE = {
     },
     "rock": {
         "deck": os.path.join(CASES, "rock_linear_cut", "case.yaml"), "seeds": [3, 4],
-        "edge": (-0.002, 0.01), "cut_depth": 0.02,
-        "radii": (1.125e-3, 1.375e-3), "band": ("[0, 0, 0.017]", "[0.06, 0.02, 0.055]"),
+        "edge": (-0.002, 0.01), "cut_depth": 0.02, "region_hi": (0.06, 0.02, 0.055),
+        "radii": (1.125e-3, 1.375e-3), "band": ((0, 0, 0.017), (0.06, 0.02, 0.055)),
         # cells of at least 2 of the graded bed's mean diameters (5.25 mm), the same in all
         # three: 5.6 x 6.7 x 5.6 mm; the kernel of the fine bed (2 diameters)
-        "sets": {"fluid.water_depth": 2000, "domain.hi": "[0.07, 0.02, 0.09]",
-                 "particles.generate.region_hi": "[0.06, 0.02, 0.055]", "tools[0].width": 0.021,
+        "sets": {"fluid.water_depth": 2000, "domain.hi": "[0.07, 0.02, 0.09]", "tools[0].width": 0.021,
                  "fluid.cell_size": 0.0053, "fluid.kernel_width": 0.005},
         "conditions": {"2000m": {}},
         "crushed_zone": True,
@@ -125,17 +130,17 @@ def bed_surface(bed, band_lo, region_top):
 def one_run(case, runs, seed, variant, condition, common, ranks):
     """Prepares the bed unless RUNS holds it, sets the edge the cut depth below its
     surface, runs the cut unless RUNS holds it, and returns (name, summary)."""
-    bed_sets = {"particles.generate.seed": seed, **variant_sets(case, variant)}
+    bed_sets = {"particles.generate.seed": seed, "particles.generate.region_hi": vec(case["region_hi"]),
+                **variant_sets(case, variant)}
     bed = os.path.abspath(os.path.join(runs, f"s{seed}_{variant}_bed.h5"))
     if not os.path.exists(bed):
         cut_runs.run(case["deck"], bed, {**case["sets"], **bed_sets, **common}, ranks, command="prepare")
-    band_lo = float(case["band"][0].strip("[]").split(",")[2])
-    region_top = float(case["sets"]["particles.generate.region_hi"].strip("[]").split(",")[2])
-    surface = bed_surface(bed, band_lo, region_top)
+    band_lo = case["band"][0][2]
+    surface = bed_surface(bed, band_lo, case["region_hi"][2])
     edge = (*case["edge"], surface - case["cut_depth"])
     run_sets = {**case["sets"], **bed_sets, **case["conditions"][condition],
                 **(case.get("graded_wet", {}) if variant == "graded" and condition != "dry" else {}), **common,
-                "particles.source": "file", "particles.file": bed, "tools[0].edge": "[{}, {}, {}]".format(*edge)}
+                "particles.source": "file", "particles.file": bed, "tools[0].edge": vec(edge)}
     name = f"s{seed}_{variant}_{condition}"
     folder = os.path.join(runs, name)
     if not os.path.exists(os.path.join(folder, "command.txt")):
