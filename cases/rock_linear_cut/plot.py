@@ -14,7 +14,6 @@ cut depth, and the crushed zone (README.md "Crushed zone" defines it):
 both over the cracks whose x lies in the second half of the travel.
 """
 import argparse
-import csv
 import glob
 import os
 import sys
@@ -26,7 +25,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "plot"))
-from cut_series import dress, rows as series, smooth, save, solid_layers  # noqa: E402
+from cut_series import breaks_below, dress, rows as series, smooth, save, solid_layers  # noqa: E402
 
 EDGE_Z = 0.014  # the blade edge's height in case.yaml [m]: the cutting line
 
@@ -38,14 +37,6 @@ def bed_surface(folder):
     bulk = layer[(lower > 0.005) & (lower < 0.02)].mean()
     above = np.where((lower > 0.02) & (layer < 0.5 * bulk))[0]
     return lower[above[0]] if len(above) else float("nan")
-
-
-def cracks(folder):
-    path = os.path.join(folder, "cracks.csv")
-    if not os.path.exists(path):
-        return np.zeros((0, 3))
-    with open(path) as f:
-        return np.array([[float(r["x"]), float(r["z"]), float(r["step"])] for r in csv.DictReader(f)]).reshape(-1, 3)
 
 
 def main():
@@ -82,10 +73,7 @@ def main():
                      f"{min(float(r['pore_p_min']) for r in rows) / 1e6:.3f} MPa; largest cavitated volume "
                      f"{max(float(r['cavitated_volume']) for r in rows) * 1e6:.2f} cm^3")
         top = bed_surface(folder)
-        c = cracks(folder)
-        steady = c[(c[:, 0] > half) & (c[:, 0] <= dx[-1])]
-        below = a.cut_line - steady[:, 1]
-        below = below[below > 0]
+        below = breaks_below(folder, a.cut_line, half, dx[-1])
         depth95 = np.percentile(below, 95) * 1e3 if len(below) else 0.0
         line += (f"; bed surface {top * 1e3:.1f} mm (cut depth {(top - a.cut_line) * 1e3:.1f} mm); crushed zone: "
                  f"{len(below) / (half * 1e3):.1f} breaks below the cut line per mm, depth95 {depth95:.2f} mm")

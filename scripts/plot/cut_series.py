@@ -46,3 +46,17 @@ def solid_layers(bed_h5, dz):
     edges = np.arange(0.0, x[:, 2].max() + dz, dz)
     layer = np.histogram(x[:, 2], bins=edges, weights=4.0 / 3.0 * np.pi * r**3)[0]
     return edges[:-1], layer, float(x[:, 2].max())
+
+
+def breaks_below(folder, cut_line, x_lo, x_hi):
+    """Depths below the cutting line of the bonds broken (cracks.csv) whose bond centre
+    lies below it, with x in (x_lo, x_hi]: the crushed zone of a rock cut
+    (cases/rock_linear_cut/README.md "Crushed zone"), as an array (empty without cracks)."""
+    import numpy as np
+    path = os.path.join(folder, "cracks.csv")
+    if not os.path.exists(path):
+        return np.zeros(0)
+    with open(path) as f:
+        depth = [cut_line - float(r["z"]) for r in csv.DictReader(f) if x_lo < float(r["x"]) <= x_hi]
+    depth = np.array(depth)
+    return depth[depth > 0]

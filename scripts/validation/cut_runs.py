@@ -33,6 +33,24 @@ def run(deck, out, sets, ranks=2, quiet=True, command="run"):
             f.write(" ".join(cmd) + "\n")
 
 
+def prepare_once(deck, bed, sets, ranks=2):
+    """`kerf prepare` into the bed file BED unless it exists."""
+    if not os.path.exists(bed):
+        run(deck, bed, sets, ranks, command="prepare")
+
+
+def cut_once(deck, folder, sets, ranks=2):
+    """Runs the cut into FOLDER unless a finished run is there (run() writes command.txt
+    last), and returns its cut_summary with the run's particle count and wall time."""
+    if not os.path.exists(os.path.join(folder, "command.txt")):
+        run(deck, folder, sets, ranks)
+    s = cut_summary(folder)
+    with open(os.path.join(folder, "run.json")) as f:
+        info = json.load(f)["run"]
+    s.update(particles=info.get("particles", 0), wall_seconds=info["wall_seconds"])
+    return s
+
+
 def cut_summary(folder, tool="blade", start=0.5):
     """Means over the rows whose tool travel lies past `start` of the last row's travel:
     -F_x, -F_z, the water's part of -F_x, the lowest pore pressure and the largest

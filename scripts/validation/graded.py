@@ -31,17 +31,17 @@ condition, and the wall time. Runs already in RUNS are read, not run again.
 """
 import argparse
 import concurrent.futures
-import csv
-import json
 import os
 import sys
+
+import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import cut_runs  # noqa: E402
 
 sys.path.insert(0, os.path.join(HERE, "..", "plot"))
-from cut_series import solid_layers  # noqa: E402
+from cut_series import breaks_below, solid_layers  # noqa: E402
 
 CASES = os.path.join(HERE, "..", "..", "cases")
 APPROACH = 0.001
@@ -87,18 +87,13 @@ CASE = {
 
 
 def crushed_zone(folder, travel, cut_line, band_lo):
-    """Bonds broken below the cutting line whose x lies in the second half of the travel
-    (cases/rock_linear_cut/README.md "Crushed zone"): depth95 below the line, the deepest,
-    and how many broke below the band's floor (in what is the coarse layer when graded)."""
-    path = os.path.join(folder, "cracks.csv")
-    below = []
-    if os.path.exists(path):
-        with open(path) as f:
-            below = [cut_line - float(r["z"]) for r in csv.DictReader(f) if travel / 2 < float(r["x"]) <= travel]
-    below = sorted(d for d in below if d > 0)
-    depth95 = below[min(len(below) - 1, int(0.95 * len(below)))] if below else 0.0
-    return {"crushed_depth95": depth95, "crushed_deepest": below[-1] if below else 0.0,
-            "breaks_below_band": int(sum(d > cut_line - band_lo for d in below))}
+    """The second half's breaks below the cutting line (cut_series.breaks_below, as the
+    case's plot.py counts them): depth95, the deepest, and how many lie below the band's
+    floor (in the coarse layer when graded)."""
+    below = breaks_below(folder, cut_line, travel / 2, travel)
+    return {"crushed_depth95": float(np.percentile(below, 95)) if len(below) else 0.0,
+            "crushed_deepest": float(below.max()) if len(below) else 0.0,
+            "breaks_below_band": int((below > cut_line - band_lo).sum())}
 
 
 def variant_sets(case, variant):
@@ -133,8 +128,7 @@ def one_run(case, runs, seed, variant, condition, common, ranks):
     bed_sets = {"particles.generate.seed": seed, "particles.generate.region_hi": vec(case["region_hi"]),
                 **variant_sets(case, variant)}
     bed = os.path.abspath(os.path.join(runs, f"s{seed}_{variant}_bed.h5"))
-    if not os.path.exists(bed):
-        cut_runs.run(case["deck"], bed, {**case["sets"], **bed_sets, **common}, ranks, command="prepare")
+    cut_runs.prepare_once(case["deck"], bed, {**case["sets"], **bed_sets, **common}, ranks)
     band_lo = case["band"][0][2]
     surface = bed_surface(bed, band_lo, case["region_hi"][2])
     edge = (*case["edge"], surface - case["cut_depth"])
@@ -143,15 +137,10 @@ def one_run(case, runs, seed, variant, condition, common, ranks):
                 "particles.source": "file", "particles.file": bed, "tools[0].edge": vec(edge)}
     name = f"s{seed}_{variant}_{condition}"
     folder = os.path.join(runs, name)
-    if not os.path.exists(os.path.join(folder, "command.txt")):
-        cut_runs.run(case["deck"], folder, run_sets, ranks)
-    s = cut_runs.cut_summary(folder)
+    s = cut_runs.cut_once(case["deck"], folder, run_sets, ranks)
     # the mean past the first 2 mm too (as slab.py gives it): the rock's chips are 3-5 mm
     s["fx_past_2mm"] = cut_runs.cut_summary(folder, start=0.002 / s["travel"])["fx"]
-    with open(os.path.join(folder, "run.json")) as f:
-        info = json.load(f)["run"]
-    s.update(seed=seed, variant=variant, condition=condition, particles=info.get("particles", 0),
-             wall_seconds=info["wall_seconds"], bed_surface=surface, cutting_line=edge[2])
+    s.update(seed=seed, variant=variant, condition=condition, bed_surface=surface, cutting_line=edge[2])
     if case.get("crushed_zone"):
         s.update(crushed_zone(folder, s["travel"], edge[2], band_lo))
     return name, s

@@ -17,7 +17,6 @@ the period, so the bed is a slab of a wider cut. Output rows: width, grains, -F_
 its ratio to the widest, wall time.
 """
 import argparse
-import json
 import os
 import sys
 import time
@@ -72,8 +71,7 @@ def main():
         run_sets = dict(sets)
         if case["prepare"]:
             bed = os.path.abspath(os.path.join(a.runs, f"{name}_bed.h5"))
-            if not os.path.exists(bed):
-                cut_runs.run(deck, bed, sets, a.np, command="prepare")
+            cut_runs.prepare_once(deck, bed, sets, a.np)
             run_sets.update({"particles.source": "file", "particles.file": bed})
         if a.speed:
             run_sets["tools[0].velocity"] = f"[{a.speed},0,0]"
@@ -81,13 +79,8 @@ def main():
             run_sets["time.duration"] = (a.travel + APPROACH) / a.speed
         folder = os.path.join(a.runs, name)
         t0 = time.time()
-        if not os.path.exists(os.path.join(folder, "command.txt")):
-            cut_runs.run(deck, folder, run_sets, a.np)
-        s = cut_runs.cut_summary(folder)
-        with open(os.path.join(folder, "run.json")) as f:
-            info = json.load(f)
-        s.update(width=w, particles=info["run"].get("particles", 0), wall_seconds=info["run"]["wall_seconds"],
-                 fx_per_width=s["fx"] / w)
+        s = cut_runs.cut_once(deck, folder, run_sets, a.np)
+        s.update(width=w, fx_per_width=s["fx"] / w)
         if a.case == "rock":  # chips of 3-5 mm: also the mean past the first 2 mm, as the case's README gives
             s["fx_past_2mm_per_width"] = cut_runs.cut_summary(folder, start=0.002 / s["travel"])["fx"] / w
         out[name] = s
