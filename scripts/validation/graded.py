@@ -103,8 +103,8 @@ def variant_sets(case, variant):
     band = band_sets(*case["band"], rmin, rmax)
     if variant == "banded":
         return band
-    # contact.skin as a bed generated in the run would get it (0.1 of the region's radii):
-    # read from a file it follows the fine grains, and the coarse grains' bonds reach farther
+    # contact.skin as a bed generated in the run would get it (0.1 of the region's radii);
+    # read from a file, the default would be the least that holds the coarse pairs' bonds
     return {**band, "particles.generate.radius_min": 2 * rmin, "particles.generate.radius_max": 2 * rmax,
             "contact.skin": 0.2 * (rmin + rmax)}
 

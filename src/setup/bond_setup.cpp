@@ -4,7 +4,9 @@
 #include <limits>
 #include <numbers>
 
+#include "kerf/contact/bond_forces.hpp"
 #include "kerf/core/error.hpp"
+#include "kerf/core/log.hpp"
 #include "kerf/neighbor/pair_list_builder.hpp"
 #include "number_text.hpp"
 
@@ -141,6 +143,16 @@ void finalize_bonds(const Deck& deck, Simulation& sim) {
   BondRun& run = sim.bonds;
   if (!run.model.enabled) return;
   const double reach = run.model.gap_ratio * 2.0 * sim.max_radius;
+  // The default skin follows the mean grain, which in a graded bed is a fine one, while
+  // the coarse pairs' bonds reach farther: it grows to hold them with the margin under
+  // which a stretched bond breaks (kBondMaxGapPerSkin), or a bond made at the widest gap
+  // would break at the first step.
+  const bool default_skin = !(deck.root().sub("contact").real("skin") > 0.0);
+  if (default_skin && reach > kBondMaxGapPerSkin * sim.skin) {
+    sim.skin = reach / kBondMaxGapPerSkin;
+    log::info("contact.skin: " + fmt(sim.skin) + " m, so that bonds spanning gaps up to " + fmt(reach) +
+              " m (bonds.gap_ratio of the largest pair) stay in the lists");
+  }
   if (reach > sim.skin)
     throw InputError(deck.root().sub("bonds").key_path("gap_ratio"),
                      fmt(run.model.gap_ratio) + " lets bonds span gaps up to " + fmt(reach) +

@@ -152,7 +152,8 @@ void declare_contact(Section& root) {
       .non_negative()
       .doc_(
           "Verlet skin; lists are rebuilt when anything moved more than skin/2; 0 = 0.1 "
-          "times the mean particle diameter");
+          "times the mean particle diameter, raised where bonds are on to hold the widest bond "
+          "gap (bonds.gap_ratio times the largest pair's r_a + r_b) within 0.9 skin");
   Section& pair = c.list("pairs", "Per material pair overrides of the mixing rules.");
   pair.param("materials", Type::StringList).length_(2).required_().doc_("the two material names");
   pair.param("restitution", Type::Real).unit_("-").min_(0.0, true).max_(1.0).doc_("restitution");

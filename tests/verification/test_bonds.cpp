@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "kerf/contact/bond_forces.hpp"
 #include "kerf/contact/bond_model.hpp"
 #include "scene.hpp"
 
@@ -177,6 +178,33 @@ TEST(Bonds, MadeOnlyWithinTheGapTolerance) {
   }
   Pair apart(deck(), 0.06 * 2 * kR);
   EXPECT_EQ(apart.scene.sim().bonds.initial, 0);
+}
+
+TEST(Bonds, DefaultSkinHoldsTheCoarsePairsWidestBondInAGradedBed) {
+  // Two coarse spheres near the widest bondable gap among many fine ones: the mean
+  // diameter's skin (0.1 of it) is a quarter of the coarse pair's bond reach.
+  std::string yaml = deck();
+  const std::string explicit_skin = "contact: {skin: 2.0e-4}\n";
+  yaml.erase(yaml.find(explicit_skin), explicit_skin.size());
+  const double coarse = 2e-3, fine = 1e-4, gap = 0.048 * 2 * coarse;
+  std::vector<Sphere> spheres{
+      {Vec3(-coarse - 0.5 * gap, 0, 0), coarse, Vec3::Zero(), Vec3::Zero(), kFlagFixed},
+      {Vec3(coarse + 0.5 * gap, 0, 0), coarse, Vec3::Zero(), Vec3::Zero(), kFlagFixed}};
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 4; ++j)
+      spheres.push_back(
+          {Vec3(-4e-3 + 1e-3 * i, -8e-3 + 1e-3 * j, 0), fine, Vec3::Zero(), Vec3::Zero(), kFlagFixed});
+  double diameter_sum = 0.0;
+  for (const Sphere& sp : spheres) diameter_sum += 2 * sp.radius;
+  const double mean_skin = 0.1 * diameter_sum / static_cast<double>(spheres.size());
+  const double reach = 0.05 * 2 * coarse;
+  ASSERT_LT(mean_skin, kBondMaxGapPerSkin * reach);
+
+  Scene scene(yaml, spheres);
+  EXPECT_NEAR(scene.sim().skin, reach / kBondMaxGapPerSkin, 1e-12);
+  EXPECT_EQ(scene.sim().bonds.initial, 1);
+  scene.run(10);
+  EXPECT_EQ(scene.sim().bonds.local_bonds, 1.0);  // not broken as beyond the list's reach
 }
 
 TEST(Bonds, JointSetGivesCrossingBondsItsStrength) {
