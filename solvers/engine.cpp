@@ -45,7 +45,20 @@ struct Culprit {
   double overlap = 0.0;  ///< overlap / radius of the contact that tripped the contact-step guard
   double x[3] = {0, 0, 0};
   double v[3] = {0, 0, 0};
+  double radius = 0.0, other_radius = 0.0;  ///< of the contact's particles (0: not on this rank)
 };
+
+/// Position of the contact's first particle and both radii, for the message: a squeezed
+/// grain is told from a pressed pair of large ones by its size.
+void locate_pair(const ParticleStore& p, Culprit& c) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.gid[i] == c.gid && c.radius == 0.0) {
+      c.radius = p.radius[i];
+      std::memcpy(c.x, p.x[i].data(), sizeof(c.x));
+    }
+    if (c.other >= 0 && p.gid[i] == c.other) c.other_radius = p.radius[i];
+  }
+}
 
 Culprit worst_of(const Comm& comm, const Culprit& mine) {
   std::vector<std::byte> bytes(sizeof(Culprit));
@@ -64,6 +77,13 @@ std::string vec_text(const double* a) {
   std::ostringstream s;
   s.precision(6);
   s << "(" << a[0] << ", " << a[1] << ", " << a[2] << ")";
+  return s.str();
+}
+
+std::string short_text(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
   return s.str();
 }
 
@@ -249,17 +269,20 @@ void Engine::check_guards(double max_v2, bool nan_found, double overlap_ratio, d
         mine.gid = surface_stats_.worst_gid;
         mine.other = -2 - surface_stats_.worst_surface;
       }
+      locate_pair(p, mine);
     }
   } else if (pair_stats_.step_omega == step_omega) {
     mine.value = step_omega;
     mine.gid = pair_stats_.worst_a;
     mine.other = pair_stats_.worst_b;
     mine.overlap = pair_stats_.max_overlap_ratio;
+    locate_pair(p, mine);
   } else if (surface_stats_.step_omega == step_omega) {
     mine.value = step_omega;
     mine.gid = surface_stats_.worst_gid;
     mine.other = -2 - surface_stats_.worst_surface;
     mine.overlap = surface_stats_.max_overlap_ratio;
+    locate_pair(p, mine);
   }
   const Culprit c = worst_of(s.comm, mine);
   std::ostringstream msg;
@@ -275,19 +298,21 @@ void Engine::check_guards(double max_v2, bool nan_found, double overlap_ratio, d
         << s.time_step.fraction << " of the " << s.time_step.reference_name << ")";
   } else {
     auto partner = [&]() -> std::string {
-      if (c.other >= 0) return "particle " + std::to_string(c.other);
+      if (c.other >= 0)
+        return "particle " + std::to_string(c.other) + " (r = " + short_text(c.other_radius) + " m)";
       return "surface '" + s.surfaces[static_cast<std::size_t>(-2 - c.other)]->name() + "'";
     };
+    const std::string first = "particle " + std::to_string(c.gid) + " (r = " + short_text(c.radius) +
+                              " m, at " + vec_text(c.x) + ")";
     if (overlap) {
       msg << "overlap / radius reached " << c.value << " (limit guards.max_overlap = " << s.guards.max_overlap
-          << ") between particle " << c.gid << " and " << partner()
+          << ") between " << first << " and " << partner()
           << ": the contact is too soft for the load, or a tool moves too fast into the bed";
     } else {
       msg << "dt sqrt(k_n / m*) reached " << c.value
-          << " (limit guards.max_contact_step = " << s.guards.max_contact_step
-          << ") at the contact of particle " << c.gid << " and " << partner()
-          << ", pressed to overlap / radius " << c.overlap << ": dt (" << s.time_step.fraction << " of the "
-          << s.time_step.reference_name
+          << " (limit guards.max_contact_step = " << s.guards.max_contact_step << ") at the contact of "
+          << first << " and " << partner() << ", pressed to overlap / radius " << c.overlap << ": dt ("
+          << s.time_step.fraction << " of the " << s.time_step.reference_name
           << ") is too long for that contact's stiffness at that overlap; lower time.dt_fraction, or find "
              "what presses the contact so hard";
     }

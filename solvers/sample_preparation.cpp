@@ -89,9 +89,10 @@ void set_scale(Simulation& sim, double scale_now, double scale_new) {
 }
 
 /// Runs n steps with a progress line (phase, step, kinetic energy, top speed) about
-/// every 5 s on rank 0.
-void run_steps(Engine& engine, Simulation& sim, std::int64_t n, const char* phase) {
+/// every 5 s on rank 0. Returns this rank's largest overlap ratio over the steps.
+double run_steps(Engine& engine, Simulation& sim, std::int64_t n, const char* phase) {
   auto last = std::chrono::steady_clock::now();
+  double peak = 0.0;
   for (std::int64_t k = 0; k < n; ++k) {
     bool want = false;
     if (sim.comm.root() && std::chrono::steady_clock::now() - last > std::chrono::seconds(5)) {
@@ -99,6 +100,7 @@ void run_steps(Engine& engine, Simulation& sim, std::int64_t n, const char* phas
       last = std::chrono::steady_clock::now();
     }
     const StepFlags flags = engine.step(want);
+    peak = std::max({peak, engine.pair_stats().max_overlap_ratio, engine.surface_stats().max_overlap_ratio});
     if (!flags.progress) continue;
     const double ke = sim.comm.sum(kinetic_energy(sim.particles));
     char line[160];
@@ -106,6 +108,7 @@ void run_steps(Engine& engine, Simulation& sim, std::int64_t n, const char* phas
                   static_cast<long long>(sim.step), ke, flags.max_speed);
     log::info(line);
   }
+  return peak;
 }
 
 double interior_porosity(const Simulation& sim, const GenerateSpec& spec) {
@@ -237,18 +240,31 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   engine.start();
   const double dt = sim.dt();
   engine.set_drag(1.0 / (200.0 * dt));
-  const int stages = static_cast<int>(std::ceil((1.0 - scale0) / 0.01));
+  // A stage grows every radius by 1% of its final size, relaxed for a time set by the
+  // smallest grains. Coarse grains around a fine band grow by more than a fine grain's
+  // 1% in that time, and a fine grain caught between two of them took the pair's overlap
+  // on its own radius past the guard (sand_blade graded, 4 of 5 seeds at 0.10-0.11 with
+  // the guard at 0.1). Stages finer by the ratio of the classes' mean radii add at most
+  // a fine grain's increment: the same beds then peak at 0.05-0.07.
+  const double size_ratio =
+      spec.fine.on
+          ? std::max(1.0, (spec.radius_min + spec.radius_max) / (spec.fine.radius_min + spec.fine.radius_max))
+          : 1.0;
+  const int stages = static_cast<int>(std::ceil((1.0 - scale0) / 0.01 * size_ratio));
   const auto steps_per_stage =
       static_cast<std::int64_t>(std::max(20.0, std::ceil(5.0 * sim.time_step.reference_time / dt)));
-  double scale = scale0;
+  double scale = scale0, growth_peak = 0.0;
   for (int k = 1; k <= stages; ++k) {
     const double next = scale0 + (1.0 - scale0) * k / stages;
     set_scale(sim, scale, next);
     scale = next;
     engine.force_rebuild();
     engine.recompute_forces();
-    run_steps(engine, sim, steps_per_stage, "growing");
+    growth_peak = std::max(growth_peak, run_steps(engine, sim, steps_per_stage, "growing"));
   }
+  log::info("prepare: grown in " + std::to_string(stages) + " stages of " + std::to_string(steps_per_stage) +
+            " steps; largest overlap / radius " + std::to_string(sim.comm.max(growth_peak)) +
+            " (guards.max_overlap " + std::to_string(sim.guards.max_overlap) + ")");
 
   // Settling: lid off. The column first compacts under amplified gravity (a fall of
   // the stretched height takes ~1/sqrt(factor) as long) with growth friction and drag,

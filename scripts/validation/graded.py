@@ -59,9 +59,7 @@ def band_sets(lo, hi, rmin, rmax):
 
 CASE = {
     "sand": {
-        # seed 7 only: the graded beds of seeds 8 and 9 stop in their growth on the overlap
-        # guard (doc/speed_accuracy.md "Cheaper models")
-        "deck": os.path.join(CASES, "sand_blade", "case.yaml"), "seeds": [7],
+        "deck": os.path.join(CASES, "sand_blade", "case.yaml"), "seeds": [7, 8, 9],
         "edge": (-0.001, 0.015), "cut_depth": 0.02, "region_hi": (0.10, 0.03, 0.045),
         "radii": (0.9e-3, 1.1e-3), "band": ((0, 0, 0.015), (0.10, 0.03, 0.045)),
         # the fine bed's cells (3 diameters) and kernel (2 diameters)

@@ -43,3 +43,16 @@ add_test(NAME include_material_bonds_and_override
           "j['deck']['bonds']['model'] == 'parallel' and j['deck']['materials']['rock']['friction'] == 0.4 and j['deck']['materials']['rock']['density'] == 2650")
 set_tests_properties(include_material_bonds_and_override PROPERTIES LABELS regression
   FIXTURES_REQUIRED include_material)
+
+# A graded bed grows below the overlap guard: sand_blade's grains in a band over grains
+# twice their radius. Seed 8's growth tripped the guard (0.103 at step 1176) when each
+# stage grew the coarse grains by as much as a uniform bed's; it now peaks at 0.065.
+add_test(NAME graded_bed_grows_below_the_overlap_guard
+  COMMAND ${SUPPORT}/graded_growth_check.sh $<TARGET_FILE:kerf> ${PROJECT_SOURCE_DIR}/cases/sand_blade/case.yaml
+          ${WORK}/graded_growth/bed.h5 0.08 --set particles.generate.seed=8
+          --set particles.generate.region_hi=[0.1,0.03,0.045] --set particles.generate.fine.region_lo=[0,0,0.015]
+          --set particles.generate.fine.region_hi=[0.1,0.03,0.045] --set particles.generate.fine.radius_min=0.0009
+          --set particles.generate.fine.radius_max=0.0011 --set particles.generate.radius_min=0.0018
+          --set particles.generate.radius_max=0.0022 --set particles.generate.settle_time=0.005)
+set_tests_properties(graded_bed_grows_below_the_overlap_guard PROPERTIES LABELS "regression;mpi" TIMEOUT 120
+  PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV};KERF_LAUNCH=${MPIEXEC_EXECUTABLE} --oversubscribe -np 2")
