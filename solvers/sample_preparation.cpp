@@ -243,9 +243,9 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   // A stage grows every radius by 1% of its final size, relaxed for a time set by the
   // smallest grains. Coarse grains around a fine band grow by more than a fine grain's
   // 1% in that time, and a fine grain caught between two of them took the pair's overlap
-  // on its own radius past the guard (sand_blade graded, 4 of 5 seeds at 0.10-0.11 with
-  // the guard at 0.1). Stages finer by the ratio of the classes' mean radii add at most
-  // a fine grain's increment: the same beds then peak at 0.05-0.07.
+  // on its own radius past the guard (sand_blade graded: seeds 8-11 of 7-11; 0.103 and
+  // 0.112 for 8 and 9, guard 0.1). Stages finer by the ratio of the classes' mean radii
+  // add at most a fine grain's increment: seeds 7-9 then peak at 0.065-0.068.
   const double size_ratio =
       spec.fine.on
           ? std::max(1.0, (spec.radius_min + spec.radius_max) / (spec.fine.radius_min + spec.fine.radius_max))
