@@ -27,7 +27,10 @@ higher than their banded twins, where a fixed edge would cut them deeper. Every 
 bed's pressure cells and kernel, so the beds differ in their grains only.
 RUNS/summary.json holds the means over the second half of the travel; the rows give
 grains, -F_x and its change against the banded and the fine bed of the same seed and
-condition, and the wall time. Runs already in RUNS are read, not run again.
+condition, and the wall time. RUNS/means.json and the last lines give, per condition
+and bed, the mean over the seeds run with its standard error, and the graded (and
+banded) bed's change against the fully fine beds: of the means, and paired seed by seed.
+Runs already in RUNS are read, not run again.
 """
 import argparse
 import concurrent.futures
@@ -144,6 +147,42 @@ def one_run(case, runs, seed, variant, condition, common, ranks):
     return name, s
 
 
+def seed_means(out):
+    """Per condition and bed variant, the mean -F_x over the seeds run and its standard
+    error; for graded (and banded), the change of that mean against the fully fine beds'
+    mean and the mean of the per-seed changes (paired), each with its standard error.
+    One packing moves a 20 mm cut's mean by several per cent, so a change is read
+    against these errors, not from one pair."""
+    def stats(values):
+        v = np.asarray(values, dtype=float)
+        se = float(v.std(ddof=1) / np.sqrt(len(v))) if len(v) > 1 else float("nan")
+        return float(v.mean()), se
+    means = {}
+    for condition in sorted({s["condition"] for s in out.values()}):
+        rows = {}
+        for variant in VARIANTS:
+            runs = {s["seed"]: s["fx"] for s in out.values() if s["condition"] == condition and s["variant"] == variant}
+            if not runs:
+                continue
+            mean, se = stats(list(runs.values()))
+            rows[variant] = {"seeds": len(runs), "fx": mean, "fx_standard_error": se,
+                             "fx_min": min(runs.values()), "fx_max": max(runs.values()), "by_seed": runs}
+        for variant, m in rows.items():
+            for ref in ("banded", "fine"):
+                if ref == variant or ref not in rows or variant == "fine":
+                    continue
+                base = rows[ref]["by_seed"]
+                common = sorted(set(m["by_seed"]) & set(base))
+                if not common:
+                    continue
+                m[f"change_vs_{ref}"] = m["fx"] / rows[ref]["fx"] - 1.0
+                paired, paired_se = stats([m["by_seed"][k] / base[k] - 1.0 for k in common])
+                m[f"paired_change_vs_{ref}"] = paired
+                m[f"paired_change_vs_{ref}_standard_error"] = paired_se
+        means[condition] = rows
+    return means
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--case", choices=sorted(CASE), default="rock")
@@ -183,12 +222,24 @@ def main():
             if ref and ref is not s:
                 for key in ("fx", "fx_past_2mm", "particles", "wall_seconds"):
                     s[f"{key}_change_vs_{ref_variant}"] = s[key] / ref[key] - 1.0
+    means = seed_means(out)
     cut_runs.save(os.path.join(runs, "summary.json"), dict(sorted(out.items())))
+    cut_runs.save(os.path.join(runs, "means.json"), means)
     for name, s in sorted(out.items()):
         change = "".join(f", {100 * s[f'fx_change_vs_{v}']:+.1f}% against {v}" for v in ("banded", "fine")
                          if f"fx_change_vs_{v}" in s)
         print(f"{name}: {s['particles']} grains, surface {1e3 * s['bed_surface']:.2f} mm, -F_x {s['fx']:.4g} N"
               f"{change}, wall {s['wall_seconds']:.0f} s")
+    for condition, rows in sorted(means.items()):
+        for variant, m in rows.items():
+            line = (f"{condition}, {variant}: {m['seeds']} seeds, mean -F_x {m['fx']:.4g} N"
+                    f" +- {m['fx_standard_error']:.2g} (standard error), spread {m['fx_min']:.4g}-{m['fx_max']:.4g}")
+            for ref in ("banded", "fine"):
+                if f"change_vs_{ref}" in m:
+                    line += (f"; against {ref}: mean of the means {100 * m[f'change_vs_{ref}']:+.1f}%,"
+                             f" paired {100 * m[f'paired_change_vs_{ref}']:+.1f}%"
+                             f" +- {100 * m[f'paired_change_vs_{ref}_standard_error']:.1f}%")
+            print(line)
     if failed:
         sys.exit(f"{len(failed)} of {len(jobs)} runs failed")
 
