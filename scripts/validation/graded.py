@@ -22,7 +22,7 @@ the case's 10 mm: a periodic axis must hold 3 interaction ranges of the coarse g
 The bonds are made at the start of each cut, as when the case generates its bed in the
 run; the cut is the case's 32 mm.
 Each bed is prepared first (`kerf prepare`) and the cutting edge set the case's cut depth
-below that bed's own surface (`bed_surface`): the graded rock beds settled 0.8 and 2.9 mm
+below that bed's own surface (`bed_surface`): graded rock beds settled up to 2.9 mm
 higher than their banded twins, where a fixed edge would cut them deeper. Every run keeps the fully fine
 bed's pressure cells and kernel, so the beds differ in their grains only.
 RUNS/summary.json holds the means over the second half of the travel; the rows give
@@ -62,7 +62,7 @@ def band_sets(lo, hi, rmin, rmax):
 
 CASE = {
     "sand": {
-        "deck": os.path.join(CASES, "sand_blade", "case.yaml"), "seeds": [7, 8, 9],
+        "deck": os.path.join(CASES, "sand_blade", "case.yaml"), "seeds": list(range(7, 15)),
         "edge": (-0.001, 0.015), "cut_depth": 0.02, "region_hi": (0.10, 0.03, 0.045),
         "radii": (0.9e-3, 1.1e-3), "band": ((0, 0, 0.015), (0.10, 0.03, 0.045)),
         # the fine bed's cells (3 diameters) and kernel (2 diameters)
@@ -74,7 +74,7 @@ CASE = {
         "graded_wet": {"fluid.coupling_interval": 7},
     },
     "rock": {
-        "deck": os.path.join(CASES, "rock_linear_cut", "case.yaml"), "seeds": [3, 4],
+        "deck": os.path.join(CASES, "rock_linear_cut", "case.yaml"), "seeds": list(range(3, 9)),
         "edge": (-0.002, 0.01), "cut_depth": 0.02, "region_hi": (0.06, 0.02, 0.055),
         "radii": (1.125e-3, 1.375e-3), "band": ((0, 0, 0.017), (0.06, 0.02, 0.055)),
         # cells of at least 2 of the graded bed's mean diameters (5.25 mm), the same in all
