@@ -75,7 +75,12 @@ TEST(ContactStepGuard, StiffenedContactStopsTheRun) {
   } catch (const GuardError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("guards.max_contact_step = 0.7"), std::string::npos) << what;
-    EXPECT_NE(what.find("particle 0 and surface 'floor'"), std::string::npos) << what;
+    // The contact by its particle, with the particle's radius and position, and its partner.
+    std::ostringstream named;
+    named.precision(4);
+    named << "particle 0 (r = " << kR << " m, at (";
+    EXPECT_NE(what.find(named.str()), std::string::npos) << what;
+    EXPECT_NE(what.find(")) and surface 'floor'"), std::string::npos) << what;
   }
   const auto& p = scene.sim().particles;
   ASSERT_TRUE(p.x[0].allFinite());
