@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "kerf/core/error.hpp"
+#include "kerf/core/number_text.hpp"
 #include "kerf/neighbor/pair_list_builder.hpp"
 #include "kerf/parallel/partitioner.hpp"
 #include "kerf/particles/clump_motion.hpp"
@@ -77,13 +78,6 @@ std::string vec_text(const double* a) {
   std::ostringstream s;
   s.precision(6);
   s << "(" << a[0] << ", " << a[1] << ", " << a[2] << ")";
-  return s.str();
-}
-
-std::string short_text(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
   return s.str();
 }
 
@@ -299,10 +293,10 @@ void Engine::check_guards(double max_v2, bool nan_found, double overlap_ratio, d
   } else {
     auto partner = [&]() -> std::string {
       if (c.other >= 0)
-        return "particle " + std::to_string(c.other) + " (r = " + short_text(c.other_radius) + " m)";
+        return "particle " + std::to_string(c.other) + " (r = " + number_text(c.other_radius, 4) + " m)";
       return "surface '" + s.surfaces[static_cast<std::size_t>(-2 - c.other)]->name() + "'";
     };
-    const std::string first = "particle " + std::to_string(c.gid) + " (r = " + short_text(c.radius) +
+    const std::string first = "particle " + std::to_string(c.gid) + " (r = " + number_text(c.radius, 4) +
                               " m, at " + vec_text(c.x) + ")";
     if (overlap) {
       msg << "overlap / radius reached " << c.value << " (limit guards.max_overlap = " << s.guards.max_overlap

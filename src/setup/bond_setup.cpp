@@ -7,8 +7,8 @@
 #include "kerf/contact/bond_forces.hpp"
 #include "kerf/core/error.hpp"
 #include "kerf/core/log.hpp"
+#include "kerf/core/number_text.hpp"
 #include "kerf/neighbor/pair_list_builder.hpp"
-#include "number_text.hpp"
 
 namespace kerf {
 

@@ -8,6 +8,7 @@
 
 #include "kerf/core/error.hpp"
 #include "kerf/core/log.hpp"
+#include "kerf/core/number_text.hpp"
 #include "kerf/geometry/mesh_wear.hpp"
 #include "kerf/geometry/stl_io.hpp"
 #include "kerf/geometry/surface.hpp"
@@ -16,7 +17,6 @@
 #include "kerf/io/checkpoint.hpp"
 #include "kerf/setup/bond_setup.hpp"
 #include "kerf/setup/particle_input.hpp"
-#include "number_text.hpp"
 #include "servo_setup.hpp"
 
 namespace kerf {

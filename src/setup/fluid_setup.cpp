@@ -9,9 +9,9 @@
 
 #include "kerf/core/error.hpp"
 #include "kerf/core/log.hpp"
+#include "kerf/core/number_text.hpp"
 #include "kerf/fluid/regime.hpp"
 #include "kerf/io/checkpoint.hpp"
-#include "number_text.hpp"
 
 namespace kerf {
 

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "kerf/core/error.hpp"
+#include "kerf/core/number_text.hpp"
 #include "kerf/core/schema.hpp"
-#include "number_text.hpp"
 
 namespace kerf {
 

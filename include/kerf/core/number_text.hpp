@@ -1,5 +1,5 @@
 #pragma once
-// Numbers in input-error messages: short, and the same format everywhere in setup.
+// Numbers in messages (input errors, run stops): short, and the same format everywhere.
 #include <sstream>
 #include <string>
 
