@@ -176,7 +176,8 @@ void report_start(const Simulation& sim, Engine& engine, bool resumed) {
     else
       s << "(stability limit " << fl.max_interval << " steps from the densest cell, porosity "
         << fl.limit_mode.porosity << ", " << (fl.undrained ? "undrained" : "drained") << ")";
-    s << (fl.forced_unstable ? "  ** ABOVE THE STABLE LIMIT **" : "") << "\n";
+    s << (fl.interval_from_limit ? ", chosen from it (coupling_interval 0)" : "")
+      << (fl.forced_unstable ? "  ** ABOVE THE STABLE LIMIT **" : "") << "\n";
   }
   for (const auto& surf : sim.surfaces)
     s << "  surface     " << surf->name() << ": " << surf->describe() << "\n";
@@ -225,6 +226,7 @@ nlohmann::json run_json(const Deck& deck, const Simulation& sim, const Engine& e
     fluid["closure"] = std::string(closure_name(c.closure));
     fluid["coupling_interval"] = fl.interval;
     fluid["coupling_interval_limit"] = fl.max_interval;
+    fluid["coupling_interval_from_limit"] = fl.interval_from_limit;
     fluid["coupling_limit_porosity"] = fl.limit_mode.porosity;
     fluid["coupling_limit_kind"] = fl.undrained ? "undrained" : "drained";
     fluid["coupling_forced_unstable"] = fl.forced_unstable;

@@ -68,10 +68,11 @@ CASE = {
         # the fine bed's cells (3 diameters) and kernel (2 diameters)
         "sets": {"fluid.cell_size": 0.006, "fluid.kernel_width": 0.004, "tools[0].velocity": "[0.4,0,0]",
                  "time.duration": (0.02 + APPROACH) / 0.4},
-        "conditions": {"dry": {"fluid.mode": "off"}, "wet": {}},
-        # the fine grains settled into the coarse layer's pores make its top cells denser
-        # (porosity 0.30): kerf's coupling limit there is 7 steps
-        "graded_wet": {"fluid.coupling_interval": 7},
+        # wet: the coupling interval is each bed's stability limit, at most the case's 10
+        # steps (fluid.coupling_interval 0): the fine grains settled into the coarse layer's
+        # pores make a graded bed's top cells denser (porosity 0.30), and its limit (6 to 8
+        # steps) follows the packing; the fully fine and banded beds' limits are 12-13
+        "conditions": {"dry": {"fluid.mode": "off"}, "wet": {"fluid.coupling_interval": 0}},
     },
     "rock": {
         "deck": os.path.join(CASES, "rock_linear_cut", "case.yaml"), "seeds": list(range(3, 9)),
@@ -134,7 +135,7 @@ def one_run(case, runs, seed, variant, condition, common, ranks):
     surface = bed_surface(bed, band_lo, case["region_hi"][2])
     edge = (*case["edge"], surface - case["cut_depth"])
     run_sets = {**case["sets"], **bed_sets, **case["conditions"][condition],
-                **(case.get("graded_wet", {}) if variant == "graded" and condition != "dry" else {}), **common,
+                **common,
                 "particles.source": "file", "particles.file": bed, "tools[0].edge": vec(edge)}
     name = f"s{seed}_{variant}_{condition}"
     folder = os.path.join(runs, name)
@@ -142,6 +143,9 @@ def one_run(case, runs, seed, variant, condition, common, ranks):
     # the mean past the first 2 mm too (as slab.py gives it): the rock's chips are 3-5 mm
     s["fx_past_2mm"] = cut_runs.cut_summary(folder, start=0.002 / s["travel"])["fx"]
     s.update(seed=seed, variant=variant, condition=condition, bed_surface=surface, cutting_line=edge[2])
+    fluid = cut_runs.load(os.path.join(folder, "run.json"))["model"].get("fluid", {})
+    if "coupling_interval" in fluid:
+        s.update(coupling_interval=fluid["coupling_interval"], coupling_interval_limit=fluid["coupling_interval_limit"])
     if case.get("crushed_zone"):
         s.update(crushed_zone(folder, s["travel"], edge[2], band_lo))
     return name, s

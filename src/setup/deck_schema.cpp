@@ -641,8 +641,10 @@ void declare_fluid(Section& root) {
   f.param("coupling_interval", Type::Int)
       .unit_("steps")
       .default_("10")
-      .min_(1)
-      .doc_("DEM steps between pressure solves; checked against the coupling stability limit");
+      .min_(0)
+      .doc_(
+          "DEM steps between pressure solves; checked against the coupling stability limit; 0 = "
+          "that limit (from the densest cell at the start), at most 10");
   f.param("allow_unstable_coupling", Type::Bool)
       .default_("false")
       .doc_("run even if coupling_interval exceeds the stability limit (a warning is printed)");

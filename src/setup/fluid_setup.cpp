@@ -215,6 +215,20 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
   fl.max_interval = max_coupling_interval(fl.limit_mode, sim.dt());
   fl.undrained = coupling_undrained(
       fl.limit_mode, static_cast<double>(std::max<std::int64_t>(fl.max_interval, 1)) * sim.dt());
+  if (fl.interval == 0) {
+    // The cap keeps the held-force error of the default (doc/speed_accuracy.md: -3.8% at
+    // 10 steps against every step) where the limit alone would allow more.
+    if (fl.max_interval < 1)
+      throw InputError(f.key_path("coupling_interval"),
+                       "0 asks for the coupling stability limit, but at dt = " + fmt(sim.dt()) +
+                           " s even 1 step is too long in the densest cell (porosity " +
+                           fmt(fl.limit_mode.porosity) + "): lower time.dt");
+    fl.interval = std::min<std::int64_t>(fl.max_interval, kCouplingIntervalFromLimitCap);
+    fl.interval_from_limit = true;
+    log::info("fluid.coupling_interval 0: " + std::to_string(fl.interval) +
+              " steps, the stability limit of the densest cell (porosity " + fmt(fl.limit_mode.porosity) +
+              ") at most " + std::to_string(kCouplingIntervalFromLimitCap));
+  }
   if (fl.interval > fl.max_interval) {
     const std::string why =
         std::string("in the densest cell (porosity ") + fmt(fl.limit_mode.porosity) + ", permeability " +

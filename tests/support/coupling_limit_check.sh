@@ -2,7 +2,8 @@
 # coupling_limit_check.sh KERF DECK OUT PYTHON CHECK: both sides of the coupling stability
 # limit. A first run reports the limit L (run.json); at L steps per pressure solve the
 # disturbance must decay, past it the deck is refused (exit 2) unless forced, and forced
-# at 4 L it must grow (or be stopped by a guard, exit 3).
+# at 4 L it must grow (or be stopped by a guard, exit 3). Asked for 0 steps, kerf must
+# take min(L, 10) and say so in run.json.
 set -euo pipefail
 kerf=$1 deck=$2 out=$3 py=$4 check=$5
 rm -rf "$out" && mkdir -p "$out"
@@ -10,6 +11,24 @@ mpirun --oversubscribe -np 1 "$kerf" run "$deck" --out "$out/probe" -q --set tim
 limit=$("$py" -c "import json,sys; print(json.load(open(sys.argv[1]))['model']['fluid']['coupling_interval_limit'])" "$out/probe/run.json")
 echo "coupling stability limit: $limit steps"
 [ "$limit" -ge 2 ] && [ "$limit" -lt 1000 ] || { echo "FAIL: limit $limit out of the range this scene needs"; exit 1; }
+# Interval 0 on this scene (limit above the cap) and on a less permeable bed (limit below it).
+for perm in default 0.05e-3; do
+  extra=() && [ "$perm" != default ] && extra=(--set fluid.permeability_diameter="$perm")
+  mpirun --oversubscribe -np 1 "$kerf" run "$deck" --out "$out/from_limit_$perm" -q --set time.steps=10 \
+    --set fluid.coupling_interval=0 "${extra[@]}" > /dev/null
+  "$py" - "$out/from_limit_$perm/run.json" "$perm" <<'PY'
+import json, sys
+fluid = json.load(open(sys.argv[1]))["model"]["fluid"]
+limit, got = fluid["coupling_interval_limit"], fluid["coupling_interval"]
+want = min(limit, 10)
+if got != want or fluid["coupling_interval_from_limit"] is not True:
+    sys.exit(f"FAIL: interval 0 gave {got} steps (from limit: {fluid['coupling_interval_from_limit']}), "
+             f"want {want} (limit {limit})")
+if (sys.argv[2] == "default") != (limit > 10):
+    sys.exit(f"FAIL: permeability diameter {sys.argv[2]}: limit {limit} is not on the side of the cap it tests")
+print(f"ok:   interval 0 took {got} steps (limit {limit}, permeability diameter {sys.argv[2]})")
+PY
+done
 mpirun --oversubscribe -np 2 "$kerf" run "$deck" --out "$out/at_limit" -q --set fluid.coupling_interval="$limit" > /dev/null
 "$py" "$check" decays "$out/at_limit"
 set +e

@@ -2,6 +2,7 @@
 // Deck -> pore water of a run (doc/physics.md "Pore water", doc/deck.md "fluid").
 // Needs the particles (mean diameter, bed porosity, cut depth), so it runs after they are
 // loaded and before anything is written; every input error is raised here.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -10,6 +11,9 @@
 #include "kerf/setup/simulation.hpp"
 
 namespace kerf {
+
+/// fluid.coupling_interval 0 takes the stability limit, but no more than this many steps.
+inline constexpr std::int64_t kCouplingIntervalFromLimitCap = 10;
 
 /// Resolves fluid.mode (auto picks drained or darcy from the regime estimate), builds
 /// the coupled pressure grid for darcy and checks the coupling stability limit.

@@ -60,11 +60,12 @@ enum class FluidMode { Off, Drained, Darcy };
 struct FluidState {
   std::string requested = "off";  ///< the deck's fluid.mode
   FluidMode mode = FluidMode::Off;
-  std::string reason;             ///< why this mode (for the log and run.json)
-  std::int64_t interval = 10;     ///< DEM steps per pressure solve
-  std::int64_t max_interval = 0;  ///< stability limit at the start
-  CouplingMode limit_mode;        ///< the densest cell's coupling mode at the start
-  bool undrained = false;         ///< that mode is limited by the water's compressibility
+  std::string reason;                ///< why this mode (for the log and run.json)
+  std::int64_t interval = 10;        ///< DEM steps per pressure solve
+  bool interval_from_limit = false;  ///< the deck asked for 0: the stability limit, capped
+  std::int64_t max_interval = 0;     ///< stability limit at the start
+  CouplingMode limit_mode;           ///< the densest cell's coupling mode at the start
+  bool undrained = false;            ///< that mode is limited by the water's compressibility
   bool forced_unstable = false;
   double water_density = 1000.0;
   double ambient_top = 0.0;  ///< absolute pressure at the top of the domain [Pa]
