@@ -11,6 +11,8 @@
 #include "commands.hpp"
 #include "kerf/core/error.hpp"
 #include "kerf/core/log.hpp"
+#include "kerf/core/version.hpp"
+#include "kerf_build_git_describe.hpp"
 
 namespace {
 
@@ -70,6 +72,7 @@ int dispatch(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  kerf::set_git_describe(KERF_BUILD_GIT_DESCRIBE);
   MPI_Init(&argc, &argv);
   // PETSc runs on the MPI kerf started; its options come from the deck and the run line.
   if (PetscInitializeNoArguments() != 0) {
