@@ -7,7 +7,8 @@ through (`particles.generate.fine`, doc/physics.md "Graded beds").
               [--jobs 2] [--variants fine banded graded] [--conditions C ...]
               [--set key=value ...]
 
-Per packing seed, three beds:
+Per packing seed, three beds (rock: banded and graded by default, the banded bed being its
+fully fine one):
   fine     the case's grains everywhere (what the graded bed is measured against);
   banded   the same grains, but placed band first, as the graded bed is: its band starts
            from the graded bed's very spheres, so the pair differs only in the layer
@@ -83,6 +84,8 @@ CASE = {
         "sets": {"fluid.water_depth": 2000, "domain.hi": "[0.07, 0.02, 0.09]", "tools[0].width": 0.021,
                  "fluid.cell_size": 0.0053, "fluid.kernel_width": 0.005},
         "conditions": {"2000m": {}},
+        # the banded bed is the fully fine one here (cases/rock_linear_cut/README.md)
+        "variants": ["banded", "graded"],
         "crushed_zone": True,
     },
 }
@@ -194,7 +197,8 @@ def main():
     ap.add_argument("--seeds", type=int, nargs="+")
     ap.add_argument("--np", type=int, default=1, help="ranks per run")
     ap.add_argument("--jobs", type=int, default=2, help="runs at once")
-    ap.add_argument("--variants", nargs="+", choices=VARIANTS, default=list(VARIANTS))
+    ap.add_argument("--variants", nargs="+", choices=VARIANTS,
+                    help="default: the case's (sand: fine banded graded; rock: banded graded)")
     ap.add_argument("--conditions", nargs="+", help="of the case's (sand: dry wet; rock: 2000m); default all")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     a = ap.parse_args()
@@ -206,7 +210,8 @@ def main():
     unknown = sorted(set(conditions) - set(case["conditions"]))
     if unknown:
         ap.error(f"--conditions {' '.join(unknown)}: {a.case} has {', '.join(case['conditions'])}")
-    jobs = [(seed, v, c) for seed in a.seeds or case["seeds"] for c in conditions for v in a.variants]
+    variants = a.variants or case.get("variants", list(VARIANTS))
+    jobs = [(seed, v, c) for seed in a.seeds or case["seeds"] for c in conditions for v in variants]
     out = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
         futures = [pool.submit(one_run, case, runs, *j, common, a.np) for j in jobs]
