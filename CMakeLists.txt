@@ -33,12 +33,8 @@ if(KERF_NATIVE)
   set(KERF_ARCH_FLAGS -march=native)
 endif()
 
-execute_process(COMMAND git describe --always --dirty --tags
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE KERF_GIT_DESCRIBE
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT KERF_GIT_DESCRIBE)
-  set(KERF_GIT_DESCRIBE "unknown")
-endif()
+include(${CMAKE_SOURCE_DIR}/cmake/git_describe.cmake)
+kerf_git_describe(KERF_GIT_DESCRIBE ${CMAKE_SOURCE_DIR})
 
 add_subdirectory(src)
 add_subdirectory(solvers)
