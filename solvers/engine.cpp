@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "kerf/core/error.hpp"
+#include "kerf/core/log.hpp"
 #include "kerf/core/number_text.hpp"
 #include "kerf/neighbor/pair_list_builder.hpp"
 #include "kerf/parallel/partitioner.hpp"
@@ -510,6 +511,27 @@ void Engine::exchange_pore_water() {
   std::size_t t = 0;
   for (std::size_t k = 0; k < s.surfaces.size(); ++k)
     s.fluid.surface_water_force[k] = s.surfaces[k]->is_tool() ? water[t++] : Vec3::Zero();
+  follow_coupling_limit();
+}
+
+void Engine::follow_coupling_limit() {
+  FluidState& fl = sim_.fluid;
+  const CouplingMode m = fl.coupling->densest_mode();
+  if (!(m.porosity < fl.run_limit_mode.porosity)) return;  // the limit falls only as cells densify
+  fl.run_limit_mode = m;
+  fl.run_max_interval = max_coupling_interval(m, sim_.dt());
+  fl.run_limit_step = sim_.step;
+  if (fl.past_limit_step >= 0 || fl.interval <= fl.run_max_interval || fl.forced_unstable) return;
+  fl.past_limit_step = sim_.step;
+  // A warning, not a stop: the estimate is conservative (1.3-2x on the test lattice) and a
+  // cell packed under a tool may loosen again; a growing oscillation meets the guards.
+  if (!sim_.comm.root()) return;  // the same values on every rank: said once
+  log::warn("step " + std::to_string(sim_.step) + ": the densest cell has packed to porosity " +
+            number_text(m.porosity, 4) + " (" + number_text(fl.limit_mode.porosity, 4) +
+            " at the start), where the coupling stability limit is " + std::to_string(fl.run_max_interval) +
+            " steps, below fluid.coupling_interval = " + std::to_string(fl.interval) +
+            ": the pore-water exchange may grow an oscillation there (doc/pore_water.md); a smaller "
+            "interval keeps the run inside it");
 }
 
 void Engine::accumulate_surface_sums() {

@@ -73,6 +73,9 @@ class Engine {
   void control_servos();
   /// Every fluid.interval steps in darcy mode: coarse-grain, solve, held forces.
   void exchange_pore_water();
+  /// After an exchange: the stability limit of the densest cell now (collective); warns
+  /// once when the interval in use comes to exceed it.
+  void follow_coupling_limit();
   void apply_due_maintenance();
   void maybe_rebalance();
   void check_guards(double max_v2, bool nan_found, double overlap_ratio, double step_omega);

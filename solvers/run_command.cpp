@@ -227,6 +227,10 @@ nlohmann::json run_json(const Deck& deck, const Simulation& sim, const Engine& e
     fluid["coupling_interval"] = fl.interval;
     fluid["coupling_interval_limit"] = fl.max_interval;
     fluid["coupling_interval_from_limit"] = fl.interval_from_limit;
+    fluid["coupling_interval_limit_min"] = fl.run_max_interval;
+    fluid["coupling_limit_min_porosity"] = fl.run_limit_mode.porosity;
+    fluid["coupling_limit_min_step"] = fl.run_limit_step;
+    fluid["coupling_interval_past_limit_step"] = fl.past_limit_step;
     fluid["coupling_limit_porosity"] = fl.limit_mode.porosity;
     fluid["coupling_limit_kind"] = fl.undrained ? "undrained" : "drained";
     fluid["coupling_forced_unstable"] = fl.forced_unstable;

@@ -215,6 +215,9 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
   fl.max_interval = max_coupling_interval(fl.limit_mode, sim.dt());
   fl.undrained = coupling_undrained(
       fl.limit_mode, static_cast<double>(std::max<std::int64_t>(fl.max_interval, 1)) * sim.dt());
+  fl.run_limit_mode = fl.limit_mode;
+  fl.run_max_interval = fl.max_interval;
+  fl.run_limit_step = sim.step;
   if (fl.interval == 0) {
     // The cap keeps the held-force error of the default (doc/speed_accuracy.md: -3.8% at
     // 10 steps against every step) where the limit alone would allow more.

@@ -11,6 +11,9 @@ stack_600.csv  a simple cubic stack of 10 x 10 x 6 spheres (r 1 mm) standing on 
 lattice_4k.csv 16^3 spheres (r 0.5 mm) on a simple cubic lattice 1% apart (porosity 0.49,
              no contacts) with small random velocities, for the coupling-stability test.
 one_sphere.csv a 0.5 mm sphere near the top of a 20 x 20 x 100 mm column (settling).
+loose_lattice_512.csv 8^3 spheres (r 1 mm) on a lattice 2.4 mm apart, jittered across by up
+             to 0.1 mm, in a 19.2 mm periodic column, for the test that a packed bed's
+             coupling limit is followed through the run.
 """
 import math
 import os
@@ -78,6 +81,10 @@ def main():
                for k in range(16) for j in range(16) for i in range(16)]
     write("lattice_4k.csv", lattice, [[rng.gauss(0.0, 0.01) for _ in range(3)] for _ in lattice])
     write("one_sphere.csv", [([0.01, 0.01, 0.09], 0.25e-3)], [[0.0, 0.0, 0.0]])
+    r, a = 1e-3, 2.4e-3
+    loose = [([(i + 0.5) * a + rng.uniform(-1e-4, 1e-4), (j + 0.5) * a + rng.uniform(-1e-4, 1e-4),
+               (k + 0.5) * a], r) for k in range(8) for j in range(8) for i in range(8)]
+    write("loose_lattice_512.csv", loose)
 
 
 if __name__ == "__main__":

@@ -98,6 +98,12 @@ add_test(NAME coupling_stability_limit_both_sides
           ${KERF_PY} ${SUPPORT}/coupled_check.py)
 set_tests_properties(coupling_stability_limit_both_sides PROPERTIES LABELS "verification;mpi" PROCESSORS 2
   ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+# The limit followed through the run: a plate packs a loose lattice; warned past it only.
+add_test(NAME coupling_limit_followed_as_the_bed_packs
+  COMMAND ${SUPPORT}/coupling_limit_followed_check.sh $<TARGET_FILE:kerf> ${COUPLED}/press.yaml
+          ${CWORK}/limit_followed ${KERF_PY})
+set_tests_properties(coupling_limit_followed_as_the_bed_packs PROPERTIES LABELS "verification;mpi" PROCESSORS 2
+  ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
 # Restart on another rank count (2 -> 3) continues the pore pressure to 1e-8 (the
 # particle decomposition changes, so bits may differ in the solver's reductions).
 add_test(NAME coupled_restart_np2_on_np3

@@ -66,6 +66,12 @@ struct FluidState {
   std::int64_t max_interval = 0;     ///< stability limit at the start
   CouplingMode limit_mode;           ///< the densest cell's coupling mode at the start
   bool undrained = false;            ///< that mode is limited by the water's compressibility
+  // The limit followed through the run: a bed compacted by a tool or settling gets
+  // denser cells than it started with (Engine::follow_coupling_limit).
+  CouplingMode run_limit_mode;        ///< the densest cell of the run so far
+  std::int64_t run_max_interval = 0;  ///< its stability limit
+  std::int64_t run_limit_step = 0;    ///< the step it was met at
+  std::int64_t past_limit_step = -1;  ///< first step the interval exceeded it (-1: never)
   bool forced_unstable = false;
   double water_density = 1000.0;
   double ambient_top = 0.0;  ///< absolute pressure at the top of the domain [Pa]
