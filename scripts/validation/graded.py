@@ -148,7 +148,8 @@ def one_run(case, runs, seed, variant, condition, common, ranks):
     s.update(seed=seed, variant=variant, condition=condition, bed_surface=surface, cutting_line=edge[2])
     fluid = cut_runs.load(os.path.join(folder, "run.json"))["model"].get("fluid", {})
     if "coupling_interval" in fluid:
-        s.update(coupling_interval=fluid["coupling_interval"], coupling_interval_limit=fluid["coupling_interval_limit"])
+        s.update({k: fluid[k] for k in ("coupling_interval", "coupling_interval_limit", "coupling_interval_limit_min")
+                  if k in fluid})
     if case.get("crushed_zone"):
         s.update(crushed_zone(folder, s["travel"], edge[2], band_lo))
     return name, s
