@@ -516,19 +516,18 @@ void Engine::exchange_pore_water() {
 
 void Engine::follow_coupling_limit() {
   FluidState& fl = sim_.fluid;
-  const CouplingMode m = fl.coupling->densest_mode();
-  if (!(m.porosity < fl.run_limit_mode.porosity)) return;  // the limit falls only as cells densify
-  fl.run_limit_mode = m;
-  fl.run_max_interval = max_coupling_interval(m, sim_.dt());
-  fl.run_limit_step = sim_.step;
-  if (fl.past_limit_step >= 0 || fl.interval <= fl.run_max_interval || fl.forced_unstable) return;
+  const double n = fl.coupling->densest_porosity();
+  if (!(n < fl.run_limit.mode.porosity)) return;  // the limit falls only as cells densify
+  fl.run_limit = coupling_limit(fl.coupling->mode_at(n), sim_.dt(), sim_.step);
+  if (fl.past_limit_step >= 0 || fl.interval <= fl.run_limit.max_interval || fl.forced_unstable) return;
   fl.past_limit_step = sim_.step;
   // A warning, not a stop: the estimate is conservative (1.3-2x on the test lattice) and a
   // cell packed under a tool may loosen again; a growing oscillation meets the guards.
   if (!sim_.comm.root()) return;  // the same values on every rank: said once
   log::warn("step " + std::to_string(sim_.step) + ": the densest cell has packed to porosity " +
-            number_text(m.porosity, 4) + " (" + number_text(fl.limit_mode.porosity, 4) +
-            " at the start), where the coupling stability limit is " + std::to_string(fl.run_max_interval) +
+            number_text(n, 4) + " (" + number_text(fl.start_limit.mode.porosity, 4) +
+            " at the start), where the coupling stability limit is " +
+            std::to_string(fl.run_limit.max_interval) +
             " steps, below fluid.coupling_interval = " + std::to_string(fl.interval) +
             ": the pore-water exchange may grow an oscillation there (doc/pore_water.md); a smaller "
             "interval keeps the run inside it");

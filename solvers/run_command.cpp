@@ -168,14 +168,14 @@ void report_start(const Simulation& sim, Engine& engine, bool resumed) {
       << " Pa at the top"
       << (c.cavitation ? ", cavitation at " + std::to_string(c.vapour_pressure) + " Pa" : "") << "\n"
       << "  coupling    every " << fl.interval << " steps ";
-    if (fl.limit_mode.porosity >= 1.0)
+    if (fl.start_limit.mode.porosity >= 1.0)
       s << "(no skeleton in the water: no stability limit)";
-    else if (fl.max_interval >= 1000000)
-      s << "(no stability limit: the densest cell, porosity " << fl.limit_mode.porosity
+    else if (fl.start_limit.max_interval >= 1000000)
+      s << "(no stability limit: the densest cell, porosity " << fl.start_limit.mode.porosity
         << ", is too loose for the held force to over-correct)";
     else
-      s << "(stability limit " << fl.max_interval << " steps from the densest cell, porosity "
-        << fl.limit_mode.porosity << ", " << (fl.undrained ? "undrained" : "drained") << ")";
+      s << "(stability limit " << fl.start_limit.max_interval << " steps from the densest cell, porosity "
+        << fl.start_limit.mode.porosity << ", " << (fl.undrained ? "undrained" : "drained") << ")";
     s << (fl.interval_from_limit ? ", chosen from it (coupling_interval 0)" : "")
       << (fl.forced_unstable ? "  ** ABOVE THE STABLE LIMIT **" : "") << "\n";
   }
@@ -225,13 +225,13 @@ nlohmann::json run_json(const Deck& deck, const Simulation& sim, const Engine& e
     fluid["kernel_half_width"] = c.kernel_half_width;
     fluid["closure"] = std::string(closure_name(c.closure));
     fluid["coupling_interval"] = fl.interval;
-    fluid["coupling_interval_limit"] = fl.max_interval;
+    fluid["coupling_interval_limit"] = fl.start_limit.max_interval;
     fluid["coupling_interval_from_limit"] = fl.interval_from_limit;
-    fluid["coupling_interval_limit_min"] = fl.run_max_interval;
-    fluid["coupling_limit_min_porosity"] = fl.run_limit_mode.porosity;
-    fluid["coupling_limit_min_step"] = fl.run_limit_step;
+    fluid["coupling_interval_limit_min"] = fl.run_limit.max_interval;
+    fluid["coupling_limit_min_porosity"] = fl.run_limit.mode.porosity;
+    fluid["coupling_limit_min_step"] = fl.run_limit.step;
     fluid["coupling_interval_past_limit_step"] = fl.past_limit_step;
-    fluid["coupling_limit_porosity"] = fl.limit_mode.porosity;
+    fluid["coupling_limit_porosity"] = fl.start_limit.mode.porosity;
     fluid["coupling_limit_kind"] = fl.undrained ? "undrained" : "drained";
     fluid["coupling_forced_unstable"] = fl.forced_unstable;
     fluid["exchanges"] = st.exchanges;

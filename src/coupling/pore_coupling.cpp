@@ -250,9 +250,13 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
   stats_.seconds_coarse_grain += seconds_since(t0);
 }
 
-CouplingMode PoreCoupling::densest_mode() const {
+double PoreCoupling::densest_porosity() const {
   double n = stats_.densest_porosity;
   MPI_Allreduce(MPI_IN_PLACE, &n, 1, MPI_DOUBLE, MPI_MIN, comm_);
+  return n;
+}
+
+CouplingMode PoreCoupling::mode_at(double n) const {
   CouplingMode m;
   m.h = spec_.grid.spacing.minCoeff();
   m.rho_solid = spec_.grain_density;

@@ -211,46 +211,45 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
   if (fl.mode != FluidMode::Darcy) return;
 
   // Coupling stability (coupling_limit.hpp): the densest cell's mode must not grow.
-  fl.limit_mode = coupling->densest_mode();
-  fl.max_interval = max_coupling_interval(fl.limit_mode, sim.dt());
-  fl.undrained = coupling_undrained(
-      fl.limit_mode, static_cast<double>(std::max<std::int64_t>(fl.max_interval, 1)) * sim.dt());
-  fl.run_limit_mode = fl.limit_mode;
-  fl.run_max_interval = fl.max_interval;
-  fl.run_limit_step = sim.step;
+  fl.start_limit = coupling_limit(coupling->densest_mode(), sim.dt(), sim.step);
+  fl.run_limit = fl.start_limit;
+  const CouplingMode& limit_mode = fl.start_limit.mode;
+  const std::int64_t max_interval = fl.start_limit.max_interval;
+  fl.undrained =
+      coupling_undrained(limit_mode, static_cast<double>(std::max<std::int64_t>(max_interval, 1)) * sim.dt());
   if (fl.interval == 0) {
     // The cap keeps the held-force error of the default (doc/speed_accuracy.md: -3.8% at
     // 10 steps against every step) where the limit alone would allow more.
-    if (fl.max_interval < 1)
+    if (max_interval < 1)
       throw InputError(f.key_path("coupling_interval"),
                        "0 asks for the coupling stability limit, but at dt = " + fmt(sim.dt()) +
                            " s even 1 step is too long in the densest cell (porosity " +
-                           fmt(fl.limit_mode.porosity) + "): lower time.dt");
-    fl.interval = std::min<std::int64_t>(fl.max_interval, kCouplingIntervalFromLimitCap);
+                           fmt(limit_mode.porosity) + "): lower time.dt");
+    fl.interval = std::min<std::int64_t>(max_interval, kCouplingIntervalFromLimitCap);
     fl.interval_from_limit = true;
     log::info("fluid.coupling_interval 0: " + std::to_string(fl.interval) +
-              " steps, the stability limit of the densest cell (porosity " + fmt(fl.limit_mode.porosity) +
+              " steps, the stability limit of the densest cell (porosity " + fmt(limit_mode.porosity) +
               ") at most " + std::to_string(kCouplingIntervalFromLimitCap));
   }
-  if (fl.interval > fl.max_interval) {
+  if (fl.interval > max_interval) {
     const std::string why =
-        std::string("in the densest cell (porosity ") + fmt(fl.limit_mode.porosity) + ", permeability " +
-        fmt(fl.limit_mode.kappa) + " m^2) the force held between pressure solves " +
+        std::string("in the densest cell (porosity ") + fmt(limit_mode.porosity) + ", permeability " +
+        fmt(limit_mode.kappa) + " m^2) the force held between pressure solves " +
         (fl.undrained ? "meets the pore water's compressibility (undrained: a stiff spring)"
                       : "over-corrects the Darcy friction (drained: a stiff dashpot)") +
-        " and a disturbance grows " + fmt(coupling_amplification(fl.limit_mode, sim.dt(), fl.interval)) +
+        " and a disturbance grows " + fmt(coupling_amplification(limit_mode, sim.dt(), fl.interval)) +
         "-fold per interval";
     if (!f.flag("allow_unstable_coupling"))
       throw InputError(
           f.key_path("coupling_interval"),
           std::to_string(fl.interval) + " steps exceeds the coupling stability limit of " +
-              std::to_string(fl.max_interval) + " steps at dt = " + fmt(sim.dt()) + " s: " + why +
-              (fl.max_interval < 1 ? "; even 1 step is too long: lower time.dt"
-                                   : "; use fluid.coupling_interval <= " + std::to_string(fl.max_interval)) +
+              std::to_string(max_interval) + " steps at dt = " + fmt(sim.dt()) + " s: " + why +
+              (max_interval < 1 ? "; even 1 step is too long: lower time.dt"
+                                : "; use fluid.coupling_interval <= " + std::to_string(max_interval)) +
               " (or fluid.allow_unstable_coupling: true to run anyway)");
     fl.forced_unstable = true;
     log::warn("fluid.coupling_interval " + std::to_string(fl.interval) + " exceeds the stability limit of " +
-              std::to_string(fl.max_interval) + " steps (" + why + "); running anyway as asked");
+              std::to_string(max_interval) + " steps (" + why + "); running anyway as asked");
   }
 
   bool from_checkpoint = false;

@@ -80,6 +80,17 @@ inline long max_coupling_interval(const CouplingMode& m, double dt, long cap = 1
   return lo;
 }
 
+/// A coupling mode with its stability limit at dt, and the step it was taken at.
+struct CouplingLimit {
+  CouplingMode mode;
+  long max_interval = 0;  ///< max_coupling_interval(mode, dt)
+  long step = 0;
+};
+
+inline CouplingLimit coupling_limit(const CouplingMode& m, double dt, long step) {
+  return {m, max_coupling_interval(m, dt), step};
+}
+
 /// Whether the pore water acts as a spring (undrained within a cell) over T.
 inline bool coupling_undrained(const CouplingMode& m, double interval_seconds) {
   const double k = 1.0 / m.h;

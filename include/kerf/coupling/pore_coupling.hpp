@@ -87,9 +87,13 @@ class PoreCoupling {
   void interpolate(ParticleStore& particles);
   /// Water force on each tool from the current pressure, on every rank (collective).
   std::vector<Vec3> tool_forces(std::span<const ToolShape> tools);
-  /// The linearised coupling mode of the densest skeleton cell after coarse_grain(), the
-  /// stiffest one (collective).
-  CouplingMode densest_mode() const;
+  /// Smallest skeleton-cell porosity after coarse_grain(), over all ranks (collective; 1
+  /// if no cell holds a skeleton).
+  double densest_porosity() const;
+  /// The linearised coupling mode of a skeleton cell of porosity n (local).
+  CouplingMode mode_at(double porosity) const;
+  /// The mode of the densest skeleton cell, the stiffest one (collective).
+  CouplingMode densest_mode() const { return mode_at(densest_porosity()); }
   /// Mean porosity of the cells with a skeleton after coarse_grain() (collective; 0 if none).
   double mean_skeleton_porosity() const;
   /// Highest point along `up` of the cells with a skeleton (collective; -1e300 if none).

@@ -63,14 +63,11 @@ struct FluidState {
   std::string reason;                ///< why this mode (for the log and run.json)
   std::int64_t interval = 10;        ///< DEM steps per pressure solve
   bool interval_from_limit = false;  ///< the deck asked for 0: the stability limit, capped
-  std::int64_t max_interval = 0;     ///< stability limit at the start
-  CouplingMode limit_mode;           ///< the densest cell's coupling mode at the start
+  CouplingLimit start_limit;         ///< the densest cell's mode and limit at the start
   bool undrained = false;            ///< that mode is limited by the water's compressibility
   // The limit followed through the run: a bed compacted by a tool or settling gets
   // denser cells than it started with (Engine::follow_coupling_limit).
-  CouplingMode run_limit_mode;        ///< the densest cell of the run so far
-  std::int64_t run_max_interval = 0;  ///< its stability limit
-  std::int64_t run_limit_step = 0;    ///< the step it was met at
+  CouplingLimit run_limit;            ///< the densest cell of the run so far
   std::int64_t past_limit_step = -1;  ///< first step the interval exceeded it (-1: never)
   bool forced_unstable = false;
   double water_density = 1000.0;
