@@ -32,7 +32,6 @@ double smoothstep(double t) {
   return t * t * (3.0 - 2.0 * t);
 }
 
-// Fields moved to the particles' ranks for interpolation, in this order.
 // Fields moved to the particles' ranks for interpolation, in this order; the Darcy
 // closure needs no flux (its drag does not depend on the relative speed).
 constexpr FluidField kInterpolated[] = {FluidField::Porosity,  FluidField::ForceX,    FluidField::ForceY,
@@ -52,6 +51,17 @@ struct Stencil {
 FluidGridSpec sealed_by_tools(FluidGridSpec g, double tool_permeability) {
   g.sealed_permeability = tool_permeability;
   return g;
+}
+
+// The owned cells and one ring around them, inside the grid on a closed axis.
+CellWindow ring_around(const CellWindow& own, const FluidGridSpec& g) {
+  CellWindow ring;
+  for (std::size_t d = 0; d < 3; ++d) {
+    const int lo = own.lo[d] - 1, hi = own.lo[d] + own.n[d] + 1;
+    ring.lo[d] = g.periodic[d] ? lo : std::max(lo, 0);
+    ring.n[d] = (g.periodic[d] ? hi : std::min(hi, g.cells[d])) - ring.lo[d];
+  }
+  return ring;
 }
 
 }  // namespace
@@ -172,7 +182,7 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
   grid_->visit(FluidField::SolidFluxZ, [&](int i, int j, int k, double v) { jz[at(i, j, k)] = v; });
   // The tools' fractions, openness and displaced water, from their shapes alone.
   const bool displaces = dt_couple > 0.0;
-  const ToolCells tc = tool_cells(g, own, tools, displaces);
+  ToolCells tc = tool_cells(g, own, tools, displaces);
   const std::vector<double>& tool = tc.fraction;
   auto is_tool = [&](std::size_t a) { return !(tc.openness[a] > 0.0); };
   // The grains' porosity: the drag, the cell force and Kozeny-Carman see the packing as
@@ -217,6 +227,26 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
   grid_->set(FluidField::VelocityY, velocity(1, jy, true));
   grid_->set(FluidField::VelocityZ, velocity(2, jz, true));
   grid_->divergence(FluidField::VelocityX, FluidField::VelocityY, FluidField::VelocityZ, FluidField::Source);
+  if (!tools.empty() && displaces) {
+    // A closing cell hands over its tool's displacement net of its grains' strain, which
+    // for a cell on a neighbouring rank comes from that rank (the ring around the owned
+    // cells, inside the grid on a closed axis).
+    const CellWindow ring = ring_around(own, g);
+    static constexpr FluidField kSource[] = {FluidField::Source};
+    std::vector<double> q_ring;
+    grid_->gather(kSource, ring, q_ring, 2);
+    hand_over(own, tc, [&](int i, int j, int k) {
+      const int cell[3] = {i, j, k};
+      int off[3];
+      for (std::size_t d = 0; d < 3; ++d) {
+        // On a periodic axis, the cell's image within the ring's span.
+        const int n = g.cells[d];
+        off[d] = cell[d] - ring.lo[d];
+        if (g.periodic[d]) off[d] = ((off[d] % n) + n) % n;
+      }
+      return q_ring[ring.index(off[0], off[1], off[2])] * dt_couple;
+    });
+  }
   if (!tools.empty()) {
     grid_->set(FluidField::VelocityX, velocity(0, jx, false));
     grid_->set(FluidField::VelocityY, velocity(1, jy, false));
@@ -268,8 +298,9 @@ CouplingMode PoreCoupling::mode_at(double n) const {
   // permeability diameter (for the Darcy closure exactly n^2 mu / kappa).
   DragInput in;
   in.porosity = n;
-  in.permeability = m.kappa;
-  in.diameter = spec_.permeability.diameter * spec_.permeability.sphericity;
+  in.permeability = spec_.grain_size_drag ? grain_size_permeability(n, spec_.mean_grain_diameter) : m.kappa;
+  in.diameter = spec_.grain_size_drag ? spec_.mean_grain_diameter
+                                      : spec_.permeability.diameter * spec_.permeability.sphericity;
   in.volume = std::numbers::pi / 6.0 * in.diameter * in.diameter * in.diameter;
   in.viscosity = m.mu;
   in.density = spec_.grid.water_density;
@@ -368,6 +399,13 @@ void PoreCoupling::cell_forces() {
   }
 }
 
+double PoreCoupling::grain_size_permeability(double porosity, double diameter) const {
+  KozenyCarman own = spec_.permeability;
+  own.diameter = diameter;
+  own.fixed = 0.0;
+  return own(porosity);
+}
+
 void PoreCoupling::interpolate(ParticleStore& p) {
   const auto t0 = Clock::now();
   cell_forces();
@@ -410,7 +448,8 @@ void PoreCoupling::interpolate(ParticleStore& p) {
     // step: -c v); the water's flow through the skeleton is in the cell force.
     DragInput in;
     in.porosity = n;
-    in.permeability = spec_.permeability(n);
+    in.permeability =
+        spec_.grain_size_drag ? grain_size_permeability(n, 2.0 * p.radius[i]) : spec_.permeability(n);
     in.diameter = 2.0 * p.radius[i];
     in.volume = vp;
     in.speed = (wv + q / n - p.v[i]).norm();

@@ -652,6 +652,13 @@ void declare_fluid(Section& root) {
       .choices_({"darcy", "ergun", "di_felice"})
       .default_("darcy")
       .doc_("drag closure (darcy is consistent with the Kozeny-Carman permeability)");
+  f.param("grain_drag", Type::Choice)
+      .choices_({"grain_size", "permeability"})
+      .default_("grain_size")
+      .doc_(
+          "Darcy drag on a grain's own motion relative to the skeleton: Kozeny-Carman at the grain's own "
+          "diameter (scaled grains feel the drag of their size), or the cell permeability "
+          "(permeability_diameter's, before 2026-12-21)");
   f.param("permeability", Type::Real)
       .unit_("m^2")
       .default_("0")

@@ -147,6 +147,8 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
   spec.porosity_min = f.real("porosity_min");
   spec.skeleton_fraction = f.real("skeleton_fraction");
   spec.closure = closure_from_name(f.str("closure"));
+  spec.grain_size_drag = f.str("grain_drag") == "grain_size";
+  spec.mean_grain_diameter = d_mean;
   spec.cavitation = f.flag("cavitation");
   spec.vapour_pressure = f.real("vapour_pressure");
   const int mat = p.n_owned() > 0 ? p.material[0] : 0;

@@ -9,6 +9,19 @@
 namespace kerf {
 namespace {
 
+// Exact signed distance of an axis-aligned box.
+DistanceFunction box(const Vec3& lo, const Vec3& hi) {
+  return [lo, hi](const Vec3& x, Vec3& normal) {
+    const Vec3 q = (x - 0.5 * (lo + hi)).cwiseAbs() - 0.5 * (hi - lo);
+    const Vec3 out = q.cwiseMax(0.0);
+    int axis = 0;
+    q.maxCoeff(&axis);
+    normal = Vec3::Zero();
+    normal[axis] = 1.0;
+    return out.norm() + std::min(q.maxCoeff(), 0.0);
+  };
+}
+
 // The half-space n . x < c as a distance function.
 DistanceFunction half_space(const Vec3& n, double c) {
   const Vec3 u = n.normalized();
@@ -71,18 +84,6 @@ TEST(ToolCells, DisplacedWaterIsConservedAndClosedCellsTakeNone) {
   CellWindow own;
   own.n = g.cells;
   // A box 7 mm thick moved 0.3 mm along a skew direction over the interval.
-  auto box = [](const Vec3& lo, const Vec3& hi) {
-    return [lo, hi](const Vec3& x, Vec3& normal) {
-      // Exact signed distance of an axis-aligned box.
-      const Vec3 q = (x - 0.5 * (lo + hi)).cwiseAbs() - 0.5 * (hi - lo);
-      const Vec3 out = q.cwiseMax(0.0);
-      int axis = 0;
-      q.maxCoeff(&axis);
-      normal = Vec3::Zero();
-      normal[axis] = 1.0;
-      return out.norm() + std::min(q.maxCoeff(), 0.0);
-    };
-  };
   const Vec3 lo(0.005, -0.01, 0.009), hi(0.012, 0.03, 0.016), shift(0.0003, 0.0, 0.0001);
   ToolShape tool;
   tool.distance = box(lo + shift, hi + shift);
@@ -110,6 +111,76 @@ TEST(ToolCells, DisplacedWaterIsConservedAndClosedCellsTakeNone) {
   EXPECT_GT(closed, 0);
   EXPECT_GT(gross, 0.5);  // cells' worth: the test moves water
   EXPECT_NEAR(received, swept, 1e-12 * gross);
+}
+
+// A plate 1.5 mm thick pushed 0.4 mm along x over the interval, its front face entering
+// the cells of column x = 5 by 0.3 mm, where they close without sealing. The grid is
+// also split in two windows as two ranks would hold it, the closing cells on one and
+// the cells they hand water to on the other.
+TEST(ToolCells, HandOverIsNetOfTheGrainsStrain) {
+  FluidGridSpec g;
+  g.cells = {8, 3, 6};
+  g.spacing = Vec3(0.004, 0.004, 0.004);
+  g.periodic = {false, true, false};
+  const Vec3 lo(0.0184, -0.01, 0.0045), hi(0.0199, 0.03, 0.0185), shift(0.0004, 0.0, 0.0);
+  ToolShape plate;
+  plate.distance = box(lo + shift, hi + shift);
+  plate.previous_distance = box(lo, hi);
+  plate.velocity = shift / 1e-3;
+  const ToolShape tools[] = {plate};
+  CellWindow whole;
+  whole.n = g.cells;
+  ToolCells bare = tool_cells(g, whole, tools, true);
+  // The tool's displacement of each cell, by global index: grains moving with the tool
+  // draw in exactly that.
+  std::vector<double> df_of(whole.size(), 0.0);
+  const ToolCells::Rings& x = bare.rings;
+  int closing = 0;
+  for (std::size_t e = 0; e < x.window.size(); ++e) {
+    if (!x.exists[e]) continue;
+    df_of[whole.index(x.cell[e][0], x.cell[e][1], x.cell[e][2])] = x.df[e];
+  }
+  for (std::size_t a = 0; a < whole.size(); ++a)
+    if (bare.openness[a] > 0.0 && bare.openness[a] < 1.0) ++closing;
+  ASSERT_GT(closing, 0);
+  const GrainStrain with_tool = [&](int i, int j, int k) { return df_of[whole.index(i, j, k)]; };
+  const GrainStrain none = [](int, int, int) { return 0.0; };
+
+  // No grains: the same bits as the bare hand-over.
+  ToolCells still = bare;
+  hand_over(whole, still, none);
+  EXPECT_EQ(still.displaced, bare.displaced);
+  // Grains that leave each cell as fast as the tool enters it: no cell receives water
+  // from a neighbour, each keeps its open part of its own displacement.
+  ToolCells moving = bare;
+  hand_over(whole, moving, with_tool);
+  double handed = 0.0;
+  for (std::size_t a = 0; a < whole.size(); ++a) {
+    const std::size_t e = x.window.index(static_cast<int>(a % 8) + 2, static_cast<int>(a / 8 % 3) + 2,
+                                         static_cast<int>(a / 24) + 2);
+    EXPECT_DOUBLE_EQ(moving.displaced[a], bare.openness[a] > 0.0 ? bare.openness[a] * x.df[e] : 0.0) << a;
+    handed += std::abs(bare.displaced[a] - moving.displaced[a]);
+  }
+  EXPECT_GT(handed, 0.1);  // cells' worth: the bare hand-over moved water ahead of the plate
+  // Half the grains' strain: half the hand-over, in every cell.
+  const GrainStrain half = [&](int i, int j, int k) { return 0.5 * with_tool(i, j, k); };
+  ToolCells halfway = bare;
+  hand_over(whole, halfway, half);
+  for (std::size_t a = 0; a < whole.size(); ++a)
+    EXPECT_NEAR(halfway.displaced[a], 0.5 * (bare.displaced[a] + moving.displaced[a]), 1e-15) << a;
+  // Two windows (ranks) split along x: each owned cell receives the same bits.
+  CellWindow left = whole, right = whole;
+  left.n[0] = 6;
+  right.lo[0] = 6;
+  right.n[0] = 2;
+  for (const CellWindow& w : {left, right}) {
+    ToolCells part = tool_cells(g, w, tools, true);
+    hand_over(w, part, half);
+    for (int k = 0; k < w.n[2]; ++k)
+      for (int j = 0; j < w.n[1]; ++j)
+        for (int i = 0; i < w.n[0]; ++i)
+          EXPECT_EQ(part.displaced[w.index(i, j, k)], halfway.displaced[whole.index(w.lo[0] + i, j, k)]);
+  }
 }
 
 }  // namespace

@@ -320,5 +320,48 @@ TEST(Coupling, PackedColumnFollowsErgunAtHigherFlux) {
                 r.gradient, expected, r.gradient / expected, r.bed_force / r.drop_area);
 }
 
+// A scaled model: 0.5 mm grains with the permeability of a sand ten times finer. The
+// grain's own drag from the cell permeability is that of the fine sand; with
+// fluid.grain_drag: grain_size it is Kozeny-Carman's at the grain's own diameter, 100
+// times smaller, and so is the exchange coefficient of the stability estimate. The flow
+// through the skeleton (the cell force) does not change.
+TEST(Coupling, GrainSizeDragIsThatOfTheGrainsOwnDiameter) {
+  constexpr double d = 0.5e-3;
+  CouplingSpec spec = column_spec({2, 2, 12}, 3.0 * d);
+  spec.grid.periodic = {true, true, false};
+  spec.kernel_half_width = 2.0 * d;
+  spec.permeability.diameter = 0.1 * d;
+  spec.porosity_min = 0.1;
+  spec.mean_grain_diameter = d;
+  std::vector<Vec3> x;
+  for (int k = 0; k < 16; ++k)
+    for (int j = 0; j < 6; ++j)
+      for (int i = 0; i < 6; ++i) x.emplace_back((i + 0.5) * d, (j + 0.5) * d, 2.0 * d + (k + 0.5) * d);
+  auto run = [&](bool grain_size) {
+    CouplingSpec s = spec;
+    s.grain_size_drag = grain_size;
+    ParticleStore p = deal(x, 0.5 * d, Vec3(0.0, 0.0, 0.01));
+    PoreCoupling coupling(MPI_COMM_WORLD, s);
+    coupling.set_hydrostatic_pressure();
+    coupling.exchange(p, {}, 1e-4);
+    return std::make_pair(p, coupling.mode_at(0.4).exchange);
+  };
+  const auto [cell, cell_exchange] = run(false);
+  const auto [own, own_exchange] = run(true);
+  ASSERT_GT(cell.n_owned(), 0u);
+  for (std::size_t i = 0; i < cell.n_owned(); ++i) {
+    ASSERT_GT(cell.fluid_drag[i], 0.0);
+    EXPECT_NEAR(own.fluid_drag[i] / cell.fluid_drag[i], 0.01, 1e-12) << i;
+    // The held force is the cell force plus c w, and w is the lattice's speed two grains
+    // inside it: there, without c w, the two agree.
+    const double z = cell.x[i][2] - 2.0 * d;
+    if (z < 2.0 * d || z > 14.0 * d) continue;
+    const Vec3 cell_part = cell.fluid_force[i] - cell.fluid_drag[i] * Vec3(0.0, 0.0, 0.01);
+    const Vec3 own_part = own.fluid_force[i] - own.fluid_drag[i] * Vec3(0.0, 0.0, 0.01);
+    EXPECT_LT((cell_part - own_part).norm(), 1e-9 * (cell_part.norm() + 1e-12)) << i;
+  }
+  EXPECT_NEAR(own_exchange / cell_exchange, 0.01, 1e-12);
+}
+
 }  // namespace
 }  // namespace kerf

@@ -50,6 +50,12 @@ struct CouplingSpec {
   double porosity_min = 0.2;       ///< porosity is clamped to [porosity_min, 1]
   double skeleton_fraction = 0.1;  ///< solid fraction above which w = J / V_s holds fully
   DragClosure closure = DragClosure::Darcy;
+  /// The Darcy closure's drag on a grain's own motion relative to the skeleton: from
+  /// Kozeny-Carman at the grain's own diameter (true: a scaled model's grains feel the
+  /// drag of grains their size, while the flow through the skeleton keeps the scaled
+  /// permeability), or from the cell permeability (false).
+  bool grain_size_drag = true;
+  double mean_grain_diameter = 2.0e-3;  ///< [m], for the stability estimate of grain_size_drag
   bool cavitation = true;
   double vapour_pressure = 2.34e3;     ///< [Pa absolute]
   double grain_density = 2650.0;       ///< rho_s for the stability estimate [kg/m^3]
@@ -106,6 +112,8 @@ class PoreCoupling {
   void cell_forces();
   /// Permeability of a packed cell consistent with the drag closure at Darcy flux |q|.
   double cell_permeability(double porosity, double flux) const;
+  /// Kozeny-Carman at a grain's own diameter (grain_size_drag).
+  double grain_size_permeability(double porosity, double diameter) const;
   CellWindow clamp_window(const std::array<double, 3>& lo_cell, const std::array<double, 3>& hi_cell) const;
 
   CouplingSpec spec_;

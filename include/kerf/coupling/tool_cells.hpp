@@ -12,8 +12,11 @@
 // kToolSeal), and the part 1 - r of the water displaced in it goes to those of its six
 // neighbours the tool moves towards (water it pushes) or away from (water it draws), in
 // proportion to their openness and to the tool's velocity along each: the water of a
-// closing cell must not cross a thin plate. Everything is recomputed from the tools'
-// shapes now and one interval earlier: no state, and the same bits on any rank count.
+// closing cell must not cross a thin plate. What is handed over is net of the grains'
+// own strain in the closing cell, whose source fades with its openness too. The tools'
+// part is recomputed from their shapes now and one interval earlier: no state, and the
+// same bits on any rank count.
+#include <array>
 #include <functional>
 #include <span>
 #include <vector>
@@ -63,9 +66,27 @@ struct ToolCells {
   std::vector<double> openness;   ///< r(f)
   std::vector<double> displaced;  ///< tool volume fraction that entered over the interval,
                                   ///< as the cell's water receives it (after hand-over)
+  /// What the hand-over needs on the owned cells and two rings around them (a cell takes
+  /// water from its neighbours in proportion to its openness among theirs).
+  struct Rings {
+    CellWindow window;
+    std::vector<double> f, df, r;
+    std::vector<Vec3> v;                   ///< velocity of the tool that displaced the most
+    std::vector<std::array<int, 3>> cell;  ///< global (wrapped) indices; only where `exists`
+    std::vector<char> exists;              ///< inside the grid (or wrapped on a periodic axis)
+  } rings;
 };
-/// `displaces`: whether the tools' previous_distance gives a displacement.
+/// `displaces`: whether the tools' previous_distance gives a displacement. `displaced`
+/// is that of bare water: a closing cell hands over all the tool volume entering it.
 ToolCells tool_cells(const FluidGridSpec& grid, const CellWindow& own, std::span<const ToolShape> tools,
                      bool displaces);
+/// The grains' own strain over the interval in cell (i, j, k) (global indices, within
+/// one ring of the owned cells): the volume fraction of water they draw in, q T.
+using GrainStrain = std::function<double(int i, int j, int k)>;
+/// Recomputes `displaced` with each closing cell handing over the tool volume entering it
+/// net of the water its own grains draw in: a blade that pushes its grains out of the
+/// cell at its own speed squeezes no water into the cell ahead. Empty `grain_strain`:
+/// bare water, as tool_cells() gives.
+void hand_over(const CellWindow& own, ToolCells& tc, const GrainStrain& grain_strain);
 
 }  // namespace kerf

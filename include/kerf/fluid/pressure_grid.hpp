@@ -153,7 +153,7 @@ class PressureGrid {
 
   /// Copies fields on the window's cells to this rank: out[f * w.size() + w.index(..)]
   /// (collective: every rank calls it, with its own window). A caller with several
-  /// kinds of window gives each its own slot (0 or 1) so its transfer plan is kept.
+  /// kinds of window gives each its own slot (0, 1 or 2) so its transfer plan is kept.
   void gather(std::span<const FluidField> fields, const CellWindow& w, std::vector<double>& out,
               int slot = 0);
   /// Sets each field to the sum over ranks of the window values they pass, zero in cells
@@ -195,7 +195,7 @@ class PressureGrid {
   SNES snes_ = nullptr;
   ::Vec lower_ = nullptr, upper_ = nullptr, residual_ = nullptr, trial_ = nullptr;
   // Window transfers, each rebuilt when its window changes.
-  std::array<Transfer, 2> transfers_{};
+  std::array<Transfer, 3> transfers_{};
 };
 
 }  // namespace kerf
