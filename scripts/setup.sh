@@ -10,7 +10,7 @@ packages=(
   libopenmpi-dev openmpi-bin petsc-dev libhdf5-openmpi-dev libmetis-dev
   libeigen3-dev libvtk9-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev
-  python3 python3-numpy python3-matplotlib python3-h5py python3-yaml
+  python3 python3-numpy python3-scipy python3-matplotlib python3-h5py python3-yaml
 )
 source "$root/scripts/packages.sh"
 install_missing "${packages[@]}"

@@ -2,7 +2,7 @@
 """The sand_blade sweep: dry and under several heads at two blade speeds.
 
     sweep.py [--runs out/sand_blade] [--np 2] [--speeds 0.2 0.4] [--heads real 50 400]
-             [--travel 0.02] [--set key=value ...]
+             [--travel 0.04] [--set key=value ...]
 
 A head is the atmosphere above the water: `real` (101325 Pa, at 0 m depth) or a number
 X, the atmosphere set to the vapour pressure plus X Pa (fluid.atmospheric_pressure): a
@@ -38,7 +38,7 @@ def main():
     ap.add_argument("--np", type=int, default=2)
     ap.add_argument("--speeds", type=float, nargs="+", default=[0.2, 0.4])
     ap.add_argument("--heads", nargs="+", default=["real", "50", "400"])
-    ap.add_argument("--travel", type=float, default=0.02, help="blade travel into the bed [m]")
+    ap.add_argument("--travel", type=float, default=0.04, help="blade travel into the bed [m]")
     ap.add_argument("--no-dry", action="store_true", help="skip the dry runs")
     ap.add_argument("--z-top", type=float, default=Z_TOP, help="the water surface's height in the deck [m]")
     ap.add_argument("--z-cut", type=float, default=Z_CUT, help="the middle of the cut layer [m]")

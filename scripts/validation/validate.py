@@ -16,7 +16,8 @@ only (the small bed is far from the formulas' steady cut). --reuse takes the run
 already in RUNS (their summary.json). --cases picks the cases' rows (default all): sand
 (cases/sand_blade, RUNS/sand_blade), rock (cases/rock_pdc_cut/sweep.py,
 RUNS/rock_pdc_cut), clay (cases/clay_blade/cohesive.yaml, RUNS/clay_blade/cohesive; full
-size only).
+size only). With --doc and only some --cases, the page keeps the other cases' rows from
+its current version, and its stamp says which rows were made when.
 """
 import argparse
 import datetime
@@ -32,6 +33,7 @@ import cut_runs  # noqa: E402
 import miedema  # noqa: E402
 import clay  # noqa: E402
 import rock  # noqa: E402
+import dilatancy  # noqa: E402
 
 SAND_DECK = os.path.join(ROOT, "cases", "sand_blade", "case.yaml")
 # sand_blade geometry and grains (case.yaml, cases/lab/README.md for phi).
@@ -39,7 +41,7 @@ ALPHA, DELTA, WIDTH, BLADE = 60.0, math.degrees(math.atan(0.4)), 0.03, 0.040
 PHI = 19.7  # the sand's friction angle from lab.py triaxial (cases/lab/README.md)
 MU_W = 1.0e-3  # water viscosity [Pa s] (kerf's default fluid.viscosity)
 N_I = 0.378  # the settled bed's interior porosity (kerf prepare)
-N_MAX = 0.45  # assumed porosity of the dilated shear zone (not measured)
+N_MAX = 0.45  # assumed porosity of the dilated shear zone (the rows set the measured one beside it)
 
 
 def kozeny_carman(n, d):
@@ -59,7 +61,8 @@ CI_SETS = {
     "materials.sand.youngs_modulus": 2.0e8,
 }
 SIZES = {
-    "full": {"sets": {}, "travel": 0.02, "h_i": 0.020, "z_top": 0.07, "z_cut": 0.035, "heads": ["real", "50", "400"],
+    # 40 mm of travel: the wet force rises over the first 20-25 mm (cases/sand_blade/README.md).
+    "full": {"sets": {}, "travel": 0.04, "h_i": 0.020, "z_top": 0.07, "z_cut": 0.035, "heads": ["real", "50", "400"],
              "speeds": [0.2, 0.4], "blade": BLADE, "width": WIDTH, "perm_d": 0.2e-3},
     "ci": {"sets": CI_SETS, "travel": 0.012, "h_i": 0.010, "z_top": 0.045, "z_cut": 0.020, "heads": ["real", "50", "1000"],
            "speeds": [0.4, 0.8], "blade": 0.02, "width": 0.01, "perm_d": 0.1e-3},
@@ -79,6 +82,34 @@ def sand_runs(a, size):
     return cut_runs.load(summary)["runs"]
 
 
+def layer_rows(table, runs, folder, size):
+    """The porosity of the cut layer and of the strip at the blade face at the end of the
+    dry and the non-cavitating cuts (dilatancy.py), against the bed in situ, and the c1
+    formula with the dilatancy the dry layer shows instead of the assumed one."""
+    h_i, w = size["h_i"], size["width"]
+    c1 = miedema.c1_alpha60(PHI, DELTA, size["blade"] * math.sin(math.radians(ALPHA)) / h_i)
+    edge, _, _, period = dilatancy.blade_frame(os.path.join(folder, next(iter(runs))))
+    n_i = dilatancy.in_situ(os.path.join(folder, "bed.h5"), edge[2], period)[0]
+    real = max(r["head"] for r in runs.values() if r["head"] is not None)
+    for v in sorted({r["speed"] for r in runs.values()}):
+        dry = next(k for k, r in runs.items() if r["speed"] == v and r["head"] is None)
+        wet = next(k for k, r in runs.items() if r["speed"] == v and r["head"] == real)
+        pd, pw = (dilatancy.run_porosity(os.path.join(folder, k)) for k in (dry, wet))
+        eps = (pd["layer"] - n_i) / (1.0 - pd["layer"])
+        table.add("sand_blade", f"{v:g} m/s, end of the cut: porosity of the cut layer 4-12 mm off the blade face, "
+                  f"dry / non-cavitating (in situ {n_i:.3f}; the dry layer's eps {eps:.3f})",
+                  f"{pd['layer']:.3f} / {pw['layer']:.3f}", f"n_max {N_MAX} (assumed above)", "-", "reported", False)
+        table.add("sand_blade", f"{v:g} m/s, end of the cut: porosity 0-4 mm off the blade face, dry / non-cavitating",
+                  f"{pd['face']:.3f} / {pw['face']:.3f}", "-", "-", "reported (the layer lies on the blade)", False)
+        k_m = 0.5 * (kozeny_carman(n_i, size["perm_d"]) + kozeny_carman(pd["layer"], size["perm_d"])) * \
+            miedema.RHO_W * miedema.G / MU_W
+        ref = miedema.non_cavitating(c1, v, eps, h_i, w, k_m)
+        got = runs[wet]["fx"] - runs[dry]["fx"]
+        table.add("sand_blade", f"non-cavitating at {v:g} m/s: F_wet - F_dry vs c1 with the dry layer's eps {eps:.3f}, "
+                  f"k_m {k_m:.2g} m/s", f"{got:.3f} N", f"{ref:.3f} N", f"{100 * (got / ref - 1):+.0f}%",
+                  "reported (eps at the end of the cut, not in the shear zone)", False)
+
+
 class Table:
     def __init__(self):
         self.rows, self.failed = [], []
@@ -92,6 +123,42 @@ class Table:
         out = ["| case | quantity | kerf | reference | error | verdict |", "|---|---|---|---|---|---|"]
         out += ["| " + " | ".join(r) + " |" for r in self.rows]
         return "\n".join(out)
+
+
+CASES = ["sand", "rock", "clay"]
+CASE_OF_ROW = {"sand": "sand_blade", "rock": "rock_pdc_cut", "clay": "clay_blade"}
+
+
+def row_group(row):
+    """The --cases name of a table row ("clay_blade (adhesive)" is clay)."""
+    name = row[0].split(" (")[0]
+    return next((c for c, n in CASE_OF_ROW.items() if n == name), None)
+
+
+def kept_part(doc, cases):
+    """From an existing page: the rows of the cases not in `cases`, and for each case the
+    provenance line of its rows ("generated by ...")."""
+    rows, made = [], {}
+    if not os.path.exists(doc):
+        return rows, made
+    with open(doc) as f:
+        lines = f.read().split("\n")
+    results = lines[lines.index("## Results") + 1:] if "## Results" in lines else []
+    for line in results:
+        if line.startswith("## "):
+            break
+        if line.startswith("Generated by "):  # one run of the script made every row
+            made = {c: line[len("Generated by "):].rstrip(".") for c in CASES}
+        elif line.startswith("- ") and " rows: generated by " in line:
+            names, how = line[2:].split(" rows: generated by ", 1)
+            for c in CASES:
+                if CASE_OF_ROW[c] in names.split(", "):
+                    made[c] = how.rstrip(".")
+        elif line.startswith("| ") and not line.startswith("| case |"):
+            row = tuple(x.strip() for x in line.strip().strip("|").split("|"))
+            if row_group(row) not in cases:
+                rows.append(row)
+    return rows, made
 
 
 def within(value, ref, tol):
@@ -163,13 +230,17 @@ def sand_rows(table, runs, size, ci):
         for v in speeds:
             ratio = pore[(v, hi)] / pore[(v, lo)] if pore[(v, lo)] > 0 else float("nan")
             ref = hi / lo
-            ok = ratio > 1.0 if ci else abs(ratio / ref - 1.0) <= 0.2
+            # The direction, at CI size: more force at the higher head (the lower head's
+            # pore part may be below zero there, the wet bed's buoyancy against the dry one).
+            ok = pore[(v, hi)] > pore[(v, lo)] if ci else abs(ratio / ref - 1.0) <= 0.2
             # At CI size only the slower cut is enforced: at the faster one the small
             # layer's pore part nears its non-cavitating bound at the higher head.
             enforced = not ci or v == v1
             table.add("sand_blade", f"cavitating, {v:g} m/s: F_wet - F_dry at head {hi:.0f} Pa over head {lo:.0f} Pa",
-                      f"{ratio:.2f}", f"{ref:.2f}", f"{100 * (ratio / ref - 1):+.0f}%",
-                      ("pass" if ok else "FAIL") + ((" (> 1: direction)" if enforced else " (> 1, reported only)")
+                      f"{ratio:.2f}" if math.isfinite(ratio) else
+                      f"{pore[(v, hi)]:.3f} N over {pore[(v, lo)]:.3f} N", f"{ref:.2f}",
+                      f"{100 * (ratio / ref - 1):+.0f}%" if math.isfinite(ratio) else "-",
+                      ("pass" if ok else "FAIL") + ((" (grows: direction)" if enforced else " (grows, reported only)")
                                                     if ci else " (20%)"), enforced)
 
 
@@ -180,28 +251,44 @@ def main():
     ap.add_argument("--np", type=int, default=2)
     ap.add_argument("--doc", default=None, help="write the page here (doc/validation.md)")
     ap.add_argument("--reuse", action="store_true")
-    ap.add_argument("--cases", nargs="+", choices=["sand", "rock", "clay"], default=["sand", "rock", "clay"])
+    ap.add_argument("--cases", nargs="+", choices=CASES, default=CASES)
     a = ap.parse_args()
     size = SIZES[a.size]
     table = Table()
     if "sand" in a.cases:
-        sand_rows(table, sand_runs(a, size), size, a.size == "ci")
+        runs = sand_runs(a, size)
+        sand_rows(table, runs, size, a.size == "ci")
+        if a.size == "full":
+            layer_rows(table, runs, os.path.join(a.runs, "sand_blade"), size)
     if "rock" in a.cases:
         rock.rows(table, rock.runs(a, a.size, cut_runs.load), a.size == "ci")
     if "clay" in a.cases:
         clay.rows(table, clay.runs(a, a.size, cut_runs.load), a.size == "ci")
-    text = table.markdown()
-    print(text)
+    print(table.markdown())
     if a.doc:
         with open(os.path.join(HERE, "validation_head.md")) as f:
             head = f.read()
         commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True,
                                 text=True).stdout.strip()
-        stamp = f"Generated by `scripts/validation/validate.py --size {a.size}" + (" --reuse" if a.reuse else "") + \
-                f"` on {datetime.date.today()} (commit {commit}, {a.np} ranks" + \
-                ("; the runs were reused, each made by the commit its run.json names)." if a.reuse else ").")
+        how = f"`scripts/validation/validate.py --size {a.size}" + (" --reuse" if a.reuse else "") + \
+              ("" if set(a.cases) == set(CASES) else f" --cases {' '.join(a.cases)}") + \
+              f"` on {datetime.date.today()} (commit {commit}, {a.np} ranks" + \
+              ("; the runs were reused, each made by the commit its run.json names)" if a.reuse else ")")
+        if set(a.cases) == set(CASES):
+            stamp = f"Generated by {how}."
+        else:
+            # The other cases' rows stay as the page had them, each group with its own line.
+            kept, made = kept_part(a.doc, a.cases)
+            table.rows += kept
+            made.update({c: how for c in a.cases})
+            groups = {}
+            for c in CASES:
+                if c in made:
+                    groups.setdefault(made[c], []).append(CASE_OF_ROW[c])
+            stamp = "\n".join(f"- {', '.join(names)} rows: generated by {h}." for h, names in groups.items())
+        table.rows.sort(key=lambda r: CASES.index(row_group(r)) if row_group(r) else len(CASES))
         with open(a.doc, "w") as f:
-            f.write(head.replace("@TABLE@", stamp + "\n\n" + text))
+            f.write(head.replace("@TABLE@", stamp + "\n\n" + table.markdown()))
         print(f"wrote {a.doc}")
     if table.failed:
         print("ratio tests failed:\n  " + "\n  ".join(table.failed))
