@@ -18,8 +18,9 @@ coupled_check.py open_water OUT BOUND
 coupled_check.py ranks OUT_A OUT_B
     the pore pressure of two runs agrees within 1e-8 relative (and its excess over still
     water within 1e-6 relative).
-coupled_check.py decays OUT | grows OUT
-    the kinetic energy at the end is below 1e-3 of the start / above the start.
+coupled_check.py decays OUT [FACTOR] | grows OUT
+    the kinetic energy at the end is below FACTOR (default 1e-3) of the start / above
+    the start.
 """
 import csv
 import math
@@ -173,7 +174,8 @@ def main():
         open_water(*args)
     elif what == "decays":
         first, last = kinetic(args[0])
-        check(last < 1e-3 * first, f"kinetic energy {first:.3e} -> {last:.3e} J decays")
+        factor = float(args[1]) if len(args) > 1 else 1e-3
+        check(last < factor * first, f"kinetic energy {first:.3e} -> {last:.3e} J decays below {factor:g} of it")
     elif what == "grows":
         first, last = kinetic(args[0])
         check(last > first, f"kinetic energy {first:.3e} -> {last:.3e} J grows")

@@ -98,6 +98,14 @@ add_test(NAME coupling_stability_limit_both_sides
           ${KERF_PY} ${SUPPORT}/coupled_check.py)
 set_tests_properties(coupling_stability_limit_both_sides PROPERTIES LABELS "verification;mpi" PROCESSORS 2
   ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+# The same with each grain's own drag from its own size (the default; the deck keeps the
+# cell permeability's): the weak drag lets the lattice's random motion decay only to about
+# 5% of its energy at the limit (17 steps), and at 4 times it the run still blows up.
+add_test(NAME coupling_stability_limit_both_sides_grain_size_drag
+  COMMAND ${SUPPORT}/coupling_limit_check.sh $<TARGET_FILE:kerf> ${COUPLED}/stability.yaml ${CWORK}/limit_grain_size
+          ${KERF_PY} ${SUPPORT}/coupled_check.py 0.2 fluid.grain_drag=grain_size)
+set_tests_properties(coupling_stability_limit_both_sides_grain_size_drag PROPERTIES LABELS "verification;mpi"
+  PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
 # The limit followed through the run: a plate packs a loose lattice; warned past it only.
 add_test(NAME coupling_limit_followed_as_the_bed_packs
   COMMAND ${SUPPORT}/coupling_limit_followed_check.sh $<TARGET_FILE:kerf> ${COUPLED}/press.yaml
