@@ -180,7 +180,8 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
   grid_->visit(FluidField::SolidFluxX, [&](int i, int j, int k, double v) { jx[at(i, j, k)] = v; });
   grid_->visit(FluidField::SolidFluxY, [&](int i, int j, int k, double v) { jy[at(i, j, k)] = v; });
   grid_->visit(FluidField::SolidFluxZ, [&](int i, int j, int k, double v) { jz[at(i, j, k)] = v; });
-  // The tools' fractions, openness and displaced water, from their shapes alone.
+  // The tools' fractions and openness, from their shapes alone; the water they displace
+  // is handed over below, once the grains' strain is known.
   const bool displaces = dt_couple > 0.0;
   ToolCells tc = tool_cells(g, own, tools, displaces);
   const std::vector<double>& tool = tc.fraction;

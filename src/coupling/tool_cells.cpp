@@ -99,7 +99,6 @@ ToolCells tool_cells(const FluidGridSpec& g, const CellWindow& own, std::span<co
         out.fraction[o] = x.f[e];
         out.openness[o] = x.r[e];
       }
-  if (displaces) hand_over(own, out, GrainStrain{});
   return out;
 }
 

@@ -90,7 +90,8 @@ TEST(ToolCells, DisplacedWaterIsConservedAndClosedCellsTakeNone) {
   tool.previous_distance = box(lo, hi);
   tool.velocity = shift / 1e-3;  // over an interval of 1 ms
   const ToolShape tools[] = {tool};
-  const ToolCells tc = tool_cells(g, own, tools, true);
+  ToolCells tc = tool_cells(g, own, tools, true);
+  hand_over(own, tc, GrainStrain{});
   ToolShape before;
   before.distance = box(lo, hi);
   const ToolShape earlier[] = {before};
@@ -131,6 +132,7 @@ TEST(ToolCells, HandOverIsNetOfTheGrainsStrain) {
   CellWindow whole;
   whole.n = g.cells;
   ToolCells bare = tool_cells(g, whole, tools, true);
+  hand_over(whole, bare, GrainStrain{});
   // The tool's displacement of each cell, by global index: grains moving with the tool
   // draw in exactly that.
   std::vector<double> df_of(whole.size(), 0.0);

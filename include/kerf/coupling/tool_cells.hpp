@@ -76,8 +76,9 @@ struct ToolCells {
     std::vector<char> exists;              ///< inside the grid (or wrapped on a periodic axis)
   } rings;
 };
-/// `displaces`: whether the tools' previous_distance gives a displacement. `displaced`
-/// is that of bare water: a closing cell hands over all the tool volume entering it.
+/// Fractions, openness and what the hand-over needs; `displaced` stays zero until
+/// hand_over() fills it. `displaces`: whether the tools' previous_distance gives a
+/// displacement.
 ToolCells tool_cells(const FluidGridSpec& grid, const CellWindow& own, std::span<const ToolShape> tools,
                      bool displaces);
 /// The grains' own strain over the interval in cell (i, j, k) (global indices, within
@@ -86,7 +87,7 @@ using GrainStrain = std::function<double(int i, int j, int k)>;
 /// Recomputes `displaced` with each closing cell handing over the tool volume entering it
 /// net of the water its own grains draw in: a blade that pushes its grains out of the
 /// cell at its own speed squeezes no water into the cell ahead. Empty `grain_strain`:
-/// bare water, as tool_cells() gives.
+/// bare water, a closing cell handing over all the tool volume entering it.
 void hand_over(const CellWindow& own, ToolCells& tc, const GrainStrain& grain_strain);
 
 }  // namespace kerf
