@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""The sand_blade sweep's plot: the pore part of the blade force (wet minus dry) against
+"""The sand_blade sweep's plot: the pore part of the blade force (wet minus drained, or
+minus dry for a sweep without drained runs) against
 the head at the cut at each speed, with Miedema's cavitating line, and the force histories.
 
     plot.py [--runs out/sand_blade] [--png FILE] [--phi 20]
@@ -22,6 +23,7 @@ sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts", "plot"))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts", "validation"))
 import cut_runs  # noqa: E402
 import miedema  # noqa: E402
+import validate  # noqa: E402
 from cut_series import rows as series_rows, save, smooth  # noqa: E402
 
 # The case's geometry (case.yaml): 60 deg blade of 40 mm face, 20 mm cut, 0.03 m wide.
@@ -37,11 +39,12 @@ def main():
     summary = cut_runs.load(os.path.join(a.runs, "summary.json"))["runs"]
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 4.5))
     speeds = sorted({r["speed"] for r in summary.values()})
-    dry = {r["speed"]: r["fx"] for r in summary.values() if r["head"] is None}
+    base, kind = validate.pore_reference(summary, speeds)
     heads = sorted({r["head"] for r in summary.values() if r["head"] is not None})
     for v in speeds:
-        wet = sorted((r["head"], r["fx"] - dry[v]) for r in summary.values() if r["speed"] == v and r["head"] is not None)
-        ax1.plot([h for h, _ in wet], [f for _, f in wet], "o-", label=f"kerf, {v:g} m/s: F_wet - F_dry")
+        wet = sorted((r["head"], r["fx"] - base[v]["fx"]) for r in summary.values()
+                     if r["speed"] == v and validate.water(r) == "darcy")
+        ax1.plot([h for h, _ in wet], [f for _, f in wet], "o-", label=f"kerf, {v:g} m/s: F_wet - F_{kind}")
     hs = [heads[0] * (heads[-1] / heads[0]) ** (k / 50) for k in range(51)]
     d1 = miedema.cavitating(ALPHA, a.phi, DELTA, H_I, H_B, WIDTH, 0.0)[3]
     ax1.plot(hs, [d1 * h * H_I * WIDTH for h in hs], "k--", label=f"Miedema cavitating, d1 = {d1:.2f} (phi {a.phi:g} deg)")

@@ -11,7 +11,8 @@ the ambient pressure at the middle of the cut layer minus the vapour pressure.
 
 `kerf prepare` makes the settled bed first (RUNS/bed.h5); every run then starts from that settled bed,
 so the runs differ only in speed and water. Each run goes to RUNS/v<speed>_<atm or headX>
-(RUNS/v<speed>_dry without water); RUNS/summary.json collects the means over the second
+(RUNS/v<speed>_dry without water, RUNS/v<speed>_drained submerged with the pore pressure
+held hydrostatic: buoyancy only); RUNS/summary.json collects the means over the second
 half of the travel (scripts/validation/cut_runs.py). --set passes deck overrides to every
 run (e.g. a finer bed: see README.md).
 """
@@ -39,7 +40,7 @@ def main():
     ap.add_argument("--speeds", type=float, nargs="+", default=[0.2, 0.4])
     ap.add_argument("--heads", nargs="+", default=["real", "50", "400"])
     ap.add_argument("--travel", type=float, default=0.04, help="blade travel into the bed [m]")
-    ap.add_argument("--no-dry", action="store_true", help="skip the dry runs")
+    ap.add_argument("--no-dry", action="store_true", help="skip the dry and drained runs")
     ap.add_argument("--z-top", type=float, default=Z_TOP, help="the water surface's height in the deck [m]")
     ap.add_argument("--z-cut", type=float, default=Z_CUT, help="the middle of the cut layer [m]")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
@@ -59,10 +60,14 @@ def main():
         for h in a.heads:
             p_atm = P_ATM if h == "real" else P_VAPOUR + float(h)
             head = p_atm + miedema.RHO_W * miedema.G * (a.z_top - a.z_cut) - P_VAPOUR
-            cases.append((f"v{v:g}_{'atm' if h == 'real' else 'head' + h}", {"fluid.atmospheric_pressure": p_atm}, head))
+            cases.append((f"v{v:g}_{'atm' if h == 'real' else 'head' + h}", {"fluid.atmospheric_pressure": p_atm},
+                          head, "darcy"))
         if not a.no_dry:
-            cases.insert(0, (f"v{v:g}_dry", {"fluid.mode": "off"}, None))
-        for name, extra, head in cases:
+            # The drained run is the reference of the pore part: the same submerged layer
+            # (its buoyant weight, as in Miedema's G) without the under-pressure.
+            cases[:0] = [(f"v{v:g}_dry", {"fluid.mode": "off"}, None, "dry"),
+                         (f"v{v:g}_drained", {"fluid.mode": "drained"}, None, "drained")]
+        for name, extra, head, water in cases:
             out = os.path.join(a.runs, name)
             sets = {**from_bed, "tools[0].velocity": f"[{v},0,0]", "time.duration": (a.travel + APPROACH) / v, **extra}
             if os.path.exists(os.path.join(out, "command.txt")):  # finished in an earlier sweep
@@ -71,7 +76,7 @@ def main():
                 print(f"{name}: running", flush=True)
                 cut_runs.run(a.deck, out, sets, a.np)
             s = cut_runs.cut_summary(out)
-            s.update(speed=v, head=head)
+            s.update(speed=v, head=head, water=water)
             summary["runs"][name] = s
             print(f"{name}: -Fx {s['fx']:.3f} N" + (f", water {s['water_fx']:.3f} N, p_min {s['pore_p_min'] / 1e3:.1f} kPa"
                                                   if "water_fx" in s else ""), flush=True)

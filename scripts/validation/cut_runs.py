@@ -54,7 +54,8 @@ def cut_once(deck, folder, sets, ranks=2):
 def cut_summary(folder, tool="blade", start=0.5):
     """Means over the rows whose tool travel lies past `start` of the last row's travel:
     -F_x, -F_z, the water's part of -F_x, the lowest pore pressure and the largest
-    cavitated volume over those rows. Every value must be finite."""
+    cavitated volume over those rows, and fx_se, the standard error of the mean -F_x
+    (block_error). Every value must be finite."""
     rows = series_rows(folder)
     dx = [abs(float(r[f"{tool}_dx"])) for r in rows]
     sel = [r for r, d in zip(rows, dx) if d > start * dx[-1]]
@@ -64,15 +65,30 @@ def cut_summary(folder, tool="blade", start=0.5):
     def mean(key, sign=-1.0):
         return sign * sum(float(r[key]) for r in sel) / len(sel)
 
-    out = {"travel": dx[-1], "rows": len(sel), "fx": mean(f"{tool}_fx"), "fz": mean(f"{tool}_fz")}
+    out = {"travel": dx[-1], "rows": len(sel), "fx": mean(f"{tool}_fx"), "fz": mean(f"{tool}_fz"),
+           "fx_se": block_error([-float(r[f"{tool}_fx"]) for r in sel])}
     if f"{tool}_water_fx" in rows[0]:
         out["water_fx"] = mean(f"{tool}_water_fx")
         out["pore_p_min"] = min(float(r["pore_p_min"]) for r in sel)
         out["cavitated_volume"] = max(float(r["cavitated_volume"]) for r in sel)
     for k, v in out.items():
-        if not math.isfinite(v):
+        if not math.isfinite(v) and k != "fx_se":  # too few rows for blocks: nan, not an error
             raise RuntimeError(f"{folder}: {k} is {v}")
     return out
+
+
+def block_error(values, blocks=4):
+    """The standard error of the mean of a correlated series: the spread of the means of
+    `blocks` consecutive blocks over sqrt(blocks). The rows of a cut are correlated over a
+    chip's length, so the rows' own spread over sqrt(rows) would understate it; a few
+    blocks each longer than a chip do not (with a trend, the blocks also hold it)."""
+    if len(values) < 2 * blocks:
+        return float("nan")
+    n = len(values)
+    means = [sum(values[k * n // blocks:(k + 1) * n // blocks]) / ((k + 1) * n // blocks - k * n // blocks)
+             for k in range(blocks)]
+    m = sum(means) / blocks
+    return math.sqrt(sum((x - m) ** 2 for x in means) / (blocks - 1) / blocks)
 
 
 def save(path, data):

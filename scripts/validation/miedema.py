@@ -45,15 +45,17 @@ def minimise(forces_at_beta):
     return best
 
 
-def dry(alpha_deg, phi_deg, delta_deg, h_i, w, rho_b, v=0.0, h_soil=None):
+def dry(alpha_deg, phi_deg, delta_deg, h_i, w, rho_b, v=0.0, h_soil=None, rho_inertia=None):
     """Dry sand: weight and inertia of the layer (no pore pressure). h_soil: the height of
-    soil standing against the blade (default h_i, the bare cut layer)."""
+    soil standing against the blade (default h_i, the bare cut layer). rho_inertia: the
+    bulk density the inertia takes (default rho_b; a submerged layer weighs its buoyant
+    rho_b but is accelerated with its whole mass)."""
     a, p, d = (math.radians(x) for x in (alpha_deg, phi_deg, delta_deg))
     h = h_i if h_soil is None else h_soil
 
     def at(b):
         gw = rho_b * G * w * h * h * (1.0 / math.tan(a) + 1.0 / math.tan(b)) / 2.0
-        inertia = rho_b * v * v * h_i * w * math.sin(a) / math.sin(a + b)
+        inertia = (rho_b if rho_inertia is None else rho_inertia) * v * v * h_i * w * math.sin(a) / math.sin(a + b)
         return equilibrium(a, p, d, b, Gw=gw, I=inertia)
 
     return minimise(at)

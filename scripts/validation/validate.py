@@ -62,24 +62,35 @@ CI_SETS = {
 }
 SIZES = {
     # 40 mm of travel: the wet force rises over the first 20-25 mm (cases/sand_blade/README.md).
+    # Two more packings (particles.generate.seed) under the cavitating heads: one bed's
+    # second-half means scatter by 5-10%, too much for the speed slope's +- 0.1.
     "full": {"sets": {}, "travel": 0.04, "h_i": 0.020, "z_top": 0.07, "z_cut": 0.035, "heads": ["real", "50", "400"],
-             "speeds": [0.2, 0.4], "blade": BLADE, "width": WIDTH, "perm_d": 0.2e-3},
+             "speeds": [0.2, 0.4], "blade": BLADE, "width": WIDTH, "perm_d": 0.2e-3,
+             "packings": [11, 12], "packing_heads": ["50", "400"]},
     "ci": {"sets": CI_SETS, "travel": 0.012, "h_i": 0.010, "z_top": 0.045, "z_cut": 0.020, "heads": ["real", "50", "1000"],
            "speeds": [0.4, 0.8], "blade": 0.02, "width": 0.01, "perm_d": 0.1e-3},
 }
 
 
 def sand_runs(a, size):
-    folder = os.path.join(a.runs, "sand_blade")
-    summary = os.path.join(folder, "summary.json")
-    if not (a.reuse and os.path.exists(summary)):
-        cmd = [sys.executable, os.path.join(ROOT, "cases", "sand_blade", "sweep.py"), "--runs", folder,
-               "--np", str(a.np), "--travel", str(size["travel"]), "--z-top", str(size["z_top"]),
-               "--z-cut", str(size["z_cut"]), "--speeds", *map(str, size["speeds"]), "--heads", *size["heads"]]
-        for k, v in size["sets"].items():
-            cmd += ["--set", f"{k}={v}"]
-        subprocess.run(cmd, check=True)
-    return cut_runs.load(summary)["runs"]
+    """The sweeps' runs, one dict a packing: the case's own bed (RUNS/sand_blade) first,
+    then the extra packings (RUNS/sand_blade_s<seed>) under the cavitating heads."""
+    sweeps = [("sand_blade", size["heads"], {})]
+    sweeps += [(f"sand_blade_s{seed}", size["packing_heads"], {"particles.generate.seed": seed})
+               for seed in size.get("packings", [])]
+    out = []
+    for name, heads, sets in sweeps:
+        folder = os.path.join(a.runs, name)
+        summary = os.path.join(folder, "summary.json")
+        if not (a.reuse and os.path.exists(summary)):
+            cmd = [sys.executable, os.path.join(ROOT, "cases", "sand_blade", "sweep.py"), "--runs", folder,
+                   "--np", str(a.np), "--travel", str(size["travel"]), "--z-top", str(size["z_top"]),
+                   "--z-cut", str(size["z_cut"]), "--speeds", *map(str, size["speeds"]), "--heads", *heads]
+            for k, v in {**size["sets"], **sets}.items():
+                cmd += ["--set", f"{k}={v}"]
+            subprocess.run(cmd, check=True)
+        out.append(cut_runs.load(summary)["runs"])
+    return out
 
 
 def layer_rows(table, runs, folder, size):
@@ -90,10 +101,12 @@ def layer_rows(table, runs, folder, size):
     c1 = miedema.c1_alpha60(PHI, DELTA, size["blade"] * math.sin(math.radians(ALPHA)) / h_i)
     edge, _, _, period = dilatancy.blade_frame(os.path.join(folder, next(iter(runs))))
     n_i = dilatancy.in_situ(os.path.join(folder, "bed.h5"), edge[2], period)[0]
-    real = max(r["head"] for r in runs.values() if r["head"] is not None)
-    for v in sorted({r["speed"] for r in runs.values()}):
-        dry = next(k for k, r in runs.items() if r["speed"] == v and r["head"] is None)
-        wet = next(k for k, r in runs.items() if r["speed"] == v and r["head"] == real)
+    real = max(r["head"] for r in runs.values() if water(r) == "darcy")
+    speeds = sorted({r["speed"] for r in runs.values()})
+    base, kind = pore_reference(runs, speeds)
+    for v in speeds:
+        dry = next(k for k, r in runs.items() if r["speed"] == v and water(r) == "dry")
+        wet = next(k for k, r in runs.items() if r["speed"] == v and water(r) == "darcy" and r["head"] == real)
         pd, pw = (dilatancy.run_porosity(os.path.join(folder, k)) for k in (dry, wet))
         eps = (pd["layer"] - n_i) / (1.0 - pd["layer"])
         table.add("sand_blade", f"{v:g} m/s, end of the cut: porosity of the cut layer 4-12 mm off the blade face, "
@@ -104,8 +117,8 @@ def layer_rows(table, runs, folder, size):
         k_m = 0.5 * (kozeny_carman(n_i, size["perm_d"]) + kozeny_carman(pd["layer"], size["perm_d"])) * \
             miedema.RHO_W * miedema.G / MU_W
         ref = miedema.non_cavitating(c1, v, eps, h_i, w, k_m)
-        got = runs[wet]["fx"] - runs[dry]["fx"]
-        table.add("sand_blade", f"non-cavitating at {v:g} m/s: F_wet - F_dry vs c1 with the dry layer's eps {eps:.3f}, "
+        got = runs[wet]["fx"] - base[v]["fx"]
+        table.add("sand_blade", f"non-cavitating at {v:g} m/s: F_wet - F_{kind} vs c1 with the dry layer's eps {eps:.3f}, "
                   f"k_m {k_m:.2g} m/s", f"{got:.3f} N", f"{ref:.3f} N", f"{100 * (got / ref - 1):+.0f}%",
                   "reported (eps at the end of the cut, not in the shear zone)", False)
 
@@ -161,19 +174,64 @@ def kept_part(doc, cases):
     return rows, made
 
 
+def pm(se):
+    """"+- SE" for the kerf column ("" where the runs were too short for blocks)."""
+    return f" +- {se:.2g}" if math.isfinite(se) else ""
+
+
 def within(value, ref, tol):
     err = value / ref - 1.0
     return f"{100 * err:+.0f}%", "pass" if abs(err) <= tol else "FAIL"
 
 
-def sand_rows(table, runs, size, ci):
+def water(r):
+    """A run's water: dry, drained (buoyancy only) or darcy (summaries before the drained
+    runs have no "water": dry is the run without a head)."""
+    return r.get("water", "dry" if r["head"] is None else "darcy")
+
+
+def pore_reference(runs, speeds):
+    """The runs the pore part is measured from, by speed, and their name: the drained runs
+    (the submerged layer without under-pressure, Miedema's G the buoyant weight), or the
+    dry ones for a sweep without them (then the pore part also holds the buoyancy)."""
+    for kind in ("drained", "dry"):
+        ref = {r["speed"]: r for r in runs.values() if water(r) == kind}
+        if all(v in ref for v in speeds):
+            return ref, kind
+    raise RuntimeError("the sweep has neither drained nor dry runs at every speed")
+
+
+def pooled_pore_parts(packings, speeds, kind):
+    """The pore part (wet minus the reference run of the same speed and bed) of every
+    (speed, head), averaged over the packings that ran it: the mean, its standard error
+    (the runs' block errors; the packings are independent), the packings' count and each
+    packing's own value."""
+    each = {}
+    for runs in packings:
+        base, k = pore_reference(runs, speeds)
+        if k != kind:
+            continue
+        for r in runs.values():
+            if water(r) == "darcy":
+                b = base[r["speed"]]
+                each.setdefault((r["speed"], r["head"]), []).append(
+                    (r["fx"] - b["fx"], math.hypot(r.get("fx_se", math.nan), b.get("fx_se", math.nan))))
+    pore = {k: sum(x for x, _ in xs) / len(xs) for k, xs in each.items()}
+    se = {k: math.sqrt(sum(e * e for _, e in xs)) / len(xs) for k, xs in each.items()}
+    return pore, se, {k: len(xs) for k, xs in each.items()}, {k: [x for x, _ in xs] for k, xs in each.items()}
+
+
+def sand_rows(table, packings, size, ci):
+    runs = packings[0]
     h_i, w = size["h_i"], size["width"]
     h_b = size["blade"] * math.sin(math.radians(ALPHA))
     speeds = sorted({r["speed"] for r in runs.values()})
     v1, v2 = speeds[0], speeds[-1]
-    by = {(r["speed"], r["head"]): r for r in runs.values()}
-    heads = sorted({r["head"] for r in runs.values() if r["head"] is not None})
-    dry = {r["speed"]: r for r in runs.values() if r["head"] is None}
+    by = {(r["speed"], r["head"]): r for r in runs.values() if water(r) == "darcy"}
+    heads = sorted({r["head"] for r in runs.values() if water(r) == "darcy"})
+    dry = {r["speed"]: r for r in runs.values() if water(r) == "dry"}
+    base, kind = pore_reference(runs, speeds)
+    part = f"F_wet - F_{kind}"
     real = heads[-1]  # the real atmosphere: the largest head
     cav_heads = [h for h in heads if h < real]
     # Dry: the bare cut layer's weight and inertia (phi from the triaxial test).
@@ -182,13 +240,34 @@ def sand_rows(table, runs, size, ci):
         err, verdict = within(dry[v]["fx"], fh, 1.0)
         table.add("sand_blade", f"dry F_h at {v:g} m/s vs weight + inertia of the cut layer",
                   f"{dry[v]['fx']:.3f} N", f"{fh:.3f} N", err, verdict + " (factor 2)", False)
-    # Non-cavitating (real atmosphere): the pore part F_wet - F_dry doubles with the speed.
-    d1_, d2_ = (by[(v, real)]["fx"] - dry[v]["fx"] for v in (v1, v2))
-    slope = math.log(d2_ / d1_) / math.log(v2 / v1) if d1_ > 0 and d2_ > 0 else float("nan")
+    if kind == "drained":
+        for v in speeds:
+            fh = miedema.dry(ALPHA, PHI, DELTA, h_i, w, (2650 - 1000) * 0.62, v, rho_inertia=2650 * 0.62)[0]
+            err, verdict = within(base[v]["fx"], fh, 1.0)
+            table.add("sand_blade", f"drained F_h at {v:g} m/s vs buoyant weight + inertia of the cut layer "
+                      f"(dry - drained {dry[v]['fx'] - base[v]['fx']:.3f} N)",
+                      f"{base[v]['fx']:.3f} N", f"{fh:.3f} N", err, verdict + " (factor 2)", False)
+    # The pore parts and their standard errors, over every packing that ran them.
+    pore, pore_se, count, each = pooled_pore_parts(packings, speeds, kind)
+
+    def beds(k1, k2=None):
+        n = min(count[k1], count[k2 or k1])
+        return f" ({n} packings)" if n > 1 else ""
+
+    def slope_of(k1, k2):
+        f1, f2 = pore[k1], pore[k2]
+        if f1 <= 0 or f2 <= 0:
+            return math.nan, math.nan
+        ln = math.log(k2[0] / k1[0])
+        return math.log(f2 / f1) / ln, math.hypot(pore_se[k1] / f1, pore_se[k2] / f2) / ln
+
+    # Non-cavitating (real atmosphere): the pore part doubles with the speed.
+    slope, slope_se = slope_of((v1, real), (v2, real))
     tol = 0.5 if ci else 0.15
     ok = abs(slope - 1.0) <= tol
-    table.add("sand_blade", f"non-cavitating: slope of log(F_wet - F_dry) vs log v ({v1:g} to {v2:g} m/s)",
-              f"{slope:.2f}", "1", f"{slope - 1:+.2f}", ("pass" if ok else "FAIL") + f" (+-{tol:g})", True)
+    table.add("sand_blade", f"non-cavitating: slope of log({part}) vs log v ({v1:g} to {v2:g} m/s)",
+              f"{slope:.2f}{pm(slope_se)}", "1", f"{slope - 1:+.2f}", ("pass" if ok else "FAIL") + f" (+-{tol:g})",
+              True)
     # Against c1 (Miedema's table for 60 deg, extrapolated to phi 19.7 deg): eps from the
     # bed's porosity n_i and an assumed n_max; k_m the mean of the Kozeny-Carman
     # permeabilities at n_i and n_max, for the case's permeability diameter.
@@ -197,47 +276,55 @@ def sand_rows(table, runs, size, ci):
     k_m = 0.5 * (kozeny_carman(N_I, size['perm_d']) + kozeny_carman(N_MAX, size['perm_d'])) * miedema.RHO_W * miedema.G / MU_W
     for v in speeds:
         ref = miedema.non_cavitating(c1, v, eps, h_i, w, k_m)
-        got = by[(v, real)]["fx"] - dry[v]["fx"]
+        got = pore[(v, real)]
         err, verdict = within(got, ref, 0.3)
-        table.add("sand_blade", f"non-cavitating at {v:g} m/s: F_wet - F_dry vs c1 = {c1:.2f}, eps {eps:.3f}, "
-                  f"k_m {k_m:.2g} m/s", f"{got:.3f} N", f"{ref:.3f} N", err, verdict + " (30%)", False)
+        table.add("sand_blade", f"non-cavitating at {v:g} m/s: {part} vs c1 = {c1:.2f}, eps {eps:.3f}, "
+                  f"k_m {k_m:.2g} m/s", f"{got:.3f}{pm(pore_se[(v, real)])} N", f"{ref:.3f} N", err,
+                  verdict + " (30%)", False)
     for v in speeds:
         r = by[(v, real)]
         cav = " (cavitated)" if r.get("cavitated_volume", 0) > 0 else ""
-        table.add("sand_blade", f"non-cavitating at {v:g} m/s: F_wet - F_dry, and the water's direct part{cav}",
-                  f"{r['fx'] - dry[v]['fx']:.3f} N ({r['water_fx']:.3f} N)", "-", "-", "reported", False)
+        table.add("sand_blade", f"non-cavitating at {v:g} m/s: {part}, and the water's direct part{cav}",
+                  f"{r['fx'] - base[v]['fx']:.3f} N ({r['water_fx']:.3f} N)", "-", "-", "reported", False)
     # Cavitating: the pore part F = d1 (head) h_i w, independent of speed, proportional
     # to the head.
     d1 = miedema.cavitating(ALPHA, PHI, DELTA, h_i, h_b, w, 0.0)[3]
-    pore = {k: r["fx"] - dry[k[0]]["fx"] for k, r in by.items() if k[1] is not None}
     for h in cav_heads:
         for v in speeds:
             ref = d1 * h * h_i * w
             cav = "" if by[(v, h)].get("cavitated_volume", 0) > 0 else " (no cell cavitated)"
             err, verdict = within(pore[(v, h)], ref, 0.2)
-            table.add("sand_blade", f"cavitating, head {h:.0f} Pa, {v:g} m/s: F_wet - F_dry vs d1 = {d1:.2f} "
-                      f"(phi {PHI:g}){cav}", f"{pore[(v, h)]:.3f} N", f"{ref:.3f} N", err, verdict + " (20%)", False)
-        f1, f2 = pore[(v1, h)], pore[(v2, h)]
-        sl = math.log(f2 / f1) / math.log(v2 / v1) if f1 > 0 and f2 > 0 else float("nan")
+            table.add("sand_blade", f"cavitating, head {h:.0f} Pa, {v:g} m/s: {part} vs d1 = {d1:.2f} "
+                      f"(phi {PHI:g}){cav}{beds((v, h))}", f"{pore[(v, h)]:.3f}{pm(pore_se[(v, h)])} N",
+                      f"{ref:.3f} N", err, verdict + " (20%)", False)
+        sl, sl_se = slope_of((v1, h), (v2, h))
         # At CI size the cut layer spans under two fluid cells and the cavitated zone is
         # not resolved: the slope is reported there, enforced at full size only.
-        table.add("sand_blade", f"cavitating, head {h:.0f} Pa: speed slope of F_wet - F_dry ({v1:g} to {v2:g} m/s)",
-                  f"{sl:.2f}", "0", f"{sl:+.2f}",
+        table.add("sand_blade", f"cavitating, head {h:.0f} Pa: speed slope of {part} ({v1:g} to {v2:g} m/s)"
+                  f"{beds((v1, h), (v2, h))}",
+                  f"{sl:.2f}{pm(sl_se)}", "0", f"{sl:+.2f}",
                   ("pass" if abs(sl) <= 0.1 else "FAIL") + " (+-0.1" + (", reported only at CI size)" if ci else ")"),
                   not ci)
+        if min(count[(v1, h)], count[(v2, h)]) > 1 and count[(v1, h)] == count[(v2, h)]:
+            slopes = [math.log(f2 / f1) / math.log(v2 / v1) if f1 > 0 and f2 > 0 else math.nan
+                      for f1, f2 in zip(each[(v1, h)], each[(v2, h)])]
+            table.add("sand_blade", f"cavitating, head {h:.0f} Pa: speed slope of {part}, each packing",
+                      ", ".join(f"{x:.2f}" for x in slopes), "0", "-", "reported", False)
     if len(cav_heads) >= 2:
         lo, hi = cav_heads[0], cav_heads[-1]
         for v in speeds:
             ratio = pore[(v, hi)] / pore[(v, lo)] if pore[(v, lo)] > 0 else float("nan")
+            ratio_se = abs(ratio) * math.hypot(pore_se[(v, hi)] / pore[(v, hi)], pore_se[(v, lo)] / pore[(v, lo)])
             ref = hi / lo
             # The direction, at CI size: more force at the higher head (the lower head's
-            # pore part may be below zero there, the wet bed's buoyancy against the dry one).
+            # pore part is small there, and against a dry reference below zero: the buoyancy).
             ok = pore[(v, hi)] > pore[(v, lo)] if ci else abs(ratio / ref - 1.0) <= 0.2
             # At CI size only the slower cut is enforced: at the faster one the small
             # layer's pore part nears its non-cavitating bound at the higher head.
             enforced = not ci or v == v1
-            table.add("sand_blade", f"cavitating, {v:g} m/s: F_wet - F_dry at head {hi:.0f} Pa over head {lo:.0f} Pa",
-                      f"{ratio:.2f}" if math.isfinite(ratio) else
+            table.add("sand_blade", f"cavitating, {v:g} m/s: {part} at head {hi:.0f} Pa over head {lo:.0f} Pa"
+                      f"{beds((v, hi), (v, lo))}",
+                      f"{ratio:.2f}{pm(ratio_se)}" if math.isfinite(ratio) else
                       f"{pore[(v, hi)]:.3f} N over {pore[(v, lo)]:.3f} N", f"{ref:.2f}",
                       f"{100 * (ratio / ref - 1):+.0f}%" if math.isfinite(ratio) else "-",
                       ("pass" if ok else "FAIL") + ((" (grows: direction)" if enforced else " (grows, reported only)")
@@ -256,10 +343,10 @@ def main():
     size = SIZES[a.size]
     table = Table()
     if "sand" in a.cases:
-        runs = sand_runs(a, size)
-        sand_rows(table, runs, size, a.size == "ci")
+        packings = sand_runs(a, size)
+        sand_rows(table, packings, size, a.size == "ci")
         if a.size == "full":
-            layer_rows(table, runs, os.path.join(a.runs, "sand_blade"), size)
+            layer_rows(table, packings[0], os.path.join(a.runs, "sand_blade"), size)
     if "rock" in a.cases:
         rock.rows(table, rock.runs(a, a.size, cut_runs.load), a.size == "ci")
     if "clay" in a.cases:
