@@ -55,6 +55,20 @@ kerf_case_smoke(rock_circular_cut_30m_worn rock_circular_cut/case.yaml
     "head_fx head_water_fx flat_fx flat_work pore_p_min damage" ${SMOKE_CIRC} --set fluid.water_depth=30
     --set tools[1].edge=[0.02609,0.004,0.014166])
 
+# The wet cases' own decks, their own beds included, must pass the start-up checks (the
+# coupling interval against its stability limit, the cells against the grains): the
+# smoke slices above have other beds and so other limits. One step each; the rock beds
+# settle in a few seconds (sand_blade_30m's runs in the demo).
+set(DECK_START --set time.duration=0 --set time.steps=1 --set output.series_interval=1)
+kerf_case_smoke(rock_circular_cut_deck rock_circular_cut/case.yaml "head_fx pore_p_min" ${DECK_START})
+kerf_case_smoke(rock_circular_cut_deck_30m rock_circular_cut/case.yaml "head_fx pore_p_min" ${DECK_START}
+    --set fluid.water_depth=30)
+kerf_case_smoke(rock_linear_cut_deck rock_linear_cut/case.yaml "blade_fx pore_p_min" ${DECK_START})
+kerf_case_smoke(rock_linear_cut_deck_2000m rock_linear_cut/case.yaml "blade_fx pore_p_min" ${DECK_START}
+    --set fluid.water_depth=2000)
+kerf_case_smoke(rock_pdc_cut_deck_5MPa rock_pdc_cut/case.yaml "cutter_fx pore_p_min" ${DECK_START}
+    --set fluid.mode=darcy --set fluid.water_depth=500)
+
 # The validation's ratio tests at CI size (scripts/validation/validate.py, doc/validation.md):
 # the non-cavitating force's speed slope, the cavitating force's speed independence and
 # its growth with the head; the rock's F_x/(w d) over its UCS (rock_pdc_cut).
