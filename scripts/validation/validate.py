@@ -6,15 +6,18 @@ reference value, error, verdict).
     validate.py [--size full|ci] [--runs out/validation] [--np 2] [--doc doc/validation.md]
                 [--reuse] [--cases sand rock]
 
---size full runs the cases at their default resolution (about 3 hours on 2 cores, 80 min
-of it the quasi-static rock cuts) and, with --doc, rewrites that page. --size ci runs
+--size full runs the cases at their default resolution (about 4 hours on 2 cores, 80 min
+of it the quasi-static rock cuts, 70 min the sand's two extra packings and half-depth
+cuts) and, with --doc, rewrites that page. --size ci runs
 the CI-sized versions (a small bed, a short cut; about 2 min). Either way the exit code
-is 1 if a ratio test fails: the speed doubling of the non-cavitating force, the speed
+is 1 if a ratio test fails: the speed doubling of the non-cavitating force and (full
+size) its growth with the cut depth squared, the speed
 independence and head scaling of the cavitating force. The comparisons with the
 formulas' absolute values are reported with their verdicts; at CI size they are reported
 only (the small bed is far from the formulas' steady cut). --reuse takes the runs
 already in RUNS (their summary.json). --cases picks the cases' rows (default all): sand
-(cases/sand_blade, RUNS/sand_blade), rock (cases/rock_pdc_cut/sweep.py,
+(cases/sand_blade; RUNS/sand_blade, at full size also RUNS/sand_blade_s11 and _s12, the
+other packings, and RUNS/sand_blade*_h10, the half-depth cuts), rock (cases/rock_pdc_cut/sweep.py,
 RUNS/rock_pdc_cut), clay (cases/clay_blade/cohesive.yaml, RUNS/clay_blade/cohesive; full
 size only). With --doc and only some --cases, the page keeps the other cases' rows from
 its current version, and its stamp says which rows were made when.
@@ -23,6 +26,7 @@ import argparse
 import datetime
 import math
 import os
+import shutil
 import subprocess
 import sys
 
@@ -62,31 +66,50 @@ CI_SETS = {
 }
 SIZES = {
     # 40 mm of travel: the wet force rises over the first 20-25 mm (cases/sand_blade/README.md).
-    # Two more packings (particles.generate.seed) under the cavitating heads: one bed's
-    # second-half means scatter by 5-10%, too much for the speed slope's +- 0.1.
+    # Two more packings (particles.generate.seed), all heads: one bed's second-half means
+    # scatter by 5-10%, too much for the cavitating speed slope's +- 0.1.
     "full": {"sets": {}, "travel": 0.04, "h_i": 0.020, "z_top": 0.07, "z_cut": 0.035, "heads": ["real", "50", "400"],
              "speeds": [0.2, 0.4], "blade": BLADE, "width": WIDTH, "perm_d": 0.2e-3,
-             "packings": [11, 12], "packing_heads": ["50", "400"]},
+             "packings": [11, 12], "packing_heads": ["real", "50", "400"],
+             # Half the cut depth (the blade halved too: the same h_b / h_i) at the faster
+             # speed, real atmosphere, on every packing: the depth scaling's h_i^2.
+             "depth": {"h_i": 0.010, "z_cut": 0.040, "speeds": [0.4], "heads": ["real"], "suffix": "_h10",
+                       "packings": True,
+                       "sets": {"tools[0].edge": "[-0.001, 0.015, 0.035]", "tools[0].height": 0.02}},
+             # Twice the faster speed under the cavitating heads, the case's bed only: does
+             # the cavitating force stay independent of the speed past the pair above?
+             "fast": {"speeds": [0.8], "heads": ["50", "400"], "suffix": "_v08", "packings": False}},
     "ci": {"sets": CI_SETS, "travel": 0.012, "h_i": 0.010, "z_top": 0.045, "z_cut": 0.020, "heads": ["real", "50", "1000"],
            "speeds": [0.4, 0.8], "blade": 0.02, "width": 0.01, "perm_d": 0.1e-3},
 }
 
 
-def sand_runs(a, size):
+def sand_runs(a, size, variant=None):
     """The sweeps' runs, one dict a packing: the case's own bed (RUNS/sand_blade) first,
-    then the extra packings (RUNS/sand_blade_s<seed>) under the cavitating heads."""
-    sweeps = [("sand_blade", size["heads"], {})]
-    sweeps += [(f"sand_blade_s{seed}", size["packing_heads"], {"particles.generate.seed": seed})
-               for seed in size.get("packings", [])]
+    then the extra packings (RUNS/sand_blade_s<seed>). variant: a size's "depth" or
+    "fast" entry instead, the half-depth or the faster cuts (RUNS/sand_blade_h10,
+    RUNS/sand_blade_s<seed>_h10; RUNS/sand_blade_v08), on the packings' own beds."""
+    seeds = [None] + (size.get("packings", []) if variant is None or variant["packings"] else [])
     out = []
-    for name, heads, sets in sweeps:
-        folder = os.path.join(a.runs, name)
+    for seed in seeds:
+        name = "sand_blade" + (f"_s{seed}" if seed else "")
+        folder = os.path.join(a.runs, name + (variant["suffix"] if variant else ""))
+        sets = {**size["sets"], **({"particles.generate.seed": seed} if seed else {})}
+        if variant:
+            speeds, heads, z_cut = variant["speeds"], variant["heads"], variant.get("z_cut", size["z_cut"])
+            sets.update(variant.get("sets", {}))
+        else:
+            speeds, heads, z_cut = size["speeds"], size["packing_heads"] if seed else size["heads"], size["z_cut"]
         summary = os.path.join(folder, "summary.json")
         if not (a.reuse and os.path.exists(summary)):
+            bed, own_bed = os.path.join(folder, "bed.h5"), os.path.join(a.runs, name, "bed.h5")
+            if variant and os.path.exists(own_bed) and not os.path.exists(bed):
+                os.makedirs(folder, exist_ok=True)
+                shutil.copy(own_bed, bed)  # the tool and its speed do not enter the bed's preparation
             cmd = [sys.executable, os.path.join(ROOT, "cases", "sand_blade", "sweep.py"), "--runs", folder,
                    "--np", str(a.np), "--travel", str(size["travel"]), "--z-top", str(size["z_top"]),
-                   "--z-cut", str(size["z_cut"]), "--speeds", *map(str, size["speeds"]), "--heads", *heads]
-            for k, v in {**size["sets"], **sets}.items():
+                   "--z-cut", str(z_cut), "--speeds", *map(str, speeds), "--heads", *heads]
+            for k, v in sets.items():
                 cmd += ["--set", f"{k}={v}"]
             subprocess.run(cmd, check=True)
         out.append(cut_runs.load(summary)["runs"])
@@ -221,6 +244,90 @@ def pooled_pore_parts(packings, speeds, kind):
     return pore, se, {k: len(xs) for k, xs in each.items()}, {k: [x for x, _ in xs] for k, xs in each.items()}
 
 
+def c1_terms(size):
+    """Miedema's c1 for the case's 60 deg blade at its h_b / h_i (the same at half depth:
+    the blade is scaled alike), the assumed dilatancy eps and the mean permeability k_m
+    [m/s] (References and assumptions)."""
+    c1 = miedema.c1_alpha60(PHI, DELTA, size["blade"] * math.sin(math.radians(ALPHA)) / size["h_i"])
+    eps = (N_MAX - N_I) / (1.0 - N_MAX)
+    k_m = 0.5 * (kozeny_carman(N_I, size["perm_d"]) + kozeny_carman(N_MAX, size["perm_d"])) * \
+        miedema.RHO_W * miedema.G / MU_W
+    return c1, eps, k_m
+
+
+def fast_rows(table, runs, fast):
+    """Reported: the cavitating pore part's speed slope from the faster speed of the
+    sweep to the fast runs' speed, on the case's own bed."""
+    both = {**runs, **{"fast_" + k: r for k, r in fast.items()}}
+    speeds = sorted({r["speed"] for r in both.values()})
+    v1, v2 = max(r["speed"] for r in runs.values()), speeds[-1]
+    kind = pore_reference(both, speeds)[1]
+    pore, se, _, _ = pooled_pore_parts([both], speeds, kind)
+    for h in sorted({r["head"] for r in fast.values() if water(r) == "darcy"}):
+        f1, f2 = pore[(v1, h)], pore[(v2, h)]
+        ln = math.log(v2 / v1)
+        sl = math.log(f2 / f1) / ln if f1 > 0 and f2 > 0 else math.nan
+        sl_se = math.hypot(se[(v1, h)] / f1, se[(v2, h)] / f2) / ln
+        table.add("sand_blade", f"cavitating, head {h:.0f} Pa: speed slope of F_wet - F_{kind} ({v1:g} to {v2:g} "
+                  f"m/s, the case's bed; {v2:g} m/s: {f2:.3f}{pm(se[(v2, h)])} N)", f"{sl:.2f}{pm(sl_se)}", "0",
+                  f"{sl:+.2f}", ("pass" if abs(sl) <= 0.1 else "FAIL") + " (+-0.1), reported", False)
+
+
+def depth_rows(table, packings, shallow, size):
+    """Non-cavitating (real atmosphere): the pore part against the cut depth, h_i and half
+    of it with the blade scaled alike, pooled over the packings: Miedema's h_i^2 (slope 2
+    +- 0.2, VALIDATION.md case 15), and the half-depth cut against c1."""
+    d = size["depth"]
+    h_i, h_s, w = size["h_i"], d["h_i"], size["width"]
+    for v in d["speeds"]:
+        parts = []
+        for runs, hv in ((packings, h_i), (shallow, h_s)):
+            base, kind = pore_reference(runs[0], [v])
+            pore, se, count, each = pooled_pore_parts(runs, [v], kind)
+            real = max(k[1] for k in pore if k[0] == v)
+            parts.append((pore[(v, real)], se[(v, real)], count[(v, real)], each[(v, real)], kind))
+        (f1, e1, n1, x1, kind), (f2, e2, n2, x2, _) = parts
+        ln = math.log(h_i / h_s)
+        slope = math.log(f1 / f2) / ln if f1 > 0 and f2 > 0 else math.nan
+        slope_se = math.hypot(e1 / f1, e2 / f2) / ln
+        n = min(n1, n2)
+        beds = f" ({n} packings)" if n > 1 else ""
+        ok = abs(slope - 2.0) <= 0.2
+        table.add("sand_blade", f"non-cavitating at {v:g} m/s: slope of log(F_wet - F_{kind}) vs log h_i "
+                  f"({1e3 * h_s:g} to {1e3 * h_i:g} mm, blade alike){beds}", f"{slope:.2f}{pm(slope_se)}", "2",
+                  f"{slope - 2:+.2f}", ("pass" if ok else "FAIL") + " (+-0.2)", True)
+        if n1 == n2 and n > 1:
+            each_slope = [math.log(a / b) / ln if a > 0 and b > 0 else math.nan for a, b in zip(x1, x2)]
+            table.add("sand_blade", f"non-cavitating at {v:g} m/s: depth slope, each packing",
+                      ", ".join(f"{x:.2f}" for x in each_slope), "2", "-", "reported", False)
+        c1, eps, k_m = c1_terms(size)
+        ref = miedema.non_cavitating(c1, v, eps, h_s, w, k_m)
+        err, verdict = within(f2, ref, 0.3)
+        table.add("sand_blade", f"non-cavitating at {v:g} m/s, {1e3 * h_s:g} mm cut: F_wet - F_{kind} vs c1 = "
+                  f"{c1:.2f}, eps {eps:.3f}{beds}", f"{f2:.3f}{pm(e2)} N", f"{ref:.3f} N", err,
+                  verdict + " (30%)", False)
+
+
+def marginal_rows(table, pore, pore_se, lo, hi, speeds, size, d1, part, beds, dry, base):
+    """The cavitating force's growth with the head between the two scaled heads, against
+    d1: the head's own coefficient, free of what does not change with the head. A scaled
+    head is a few hundred pascals, as small as the cut layer's weight in water: the weight
+    and the buoyancy that the grains in cavitated cells lose (vapour carries no gradient)
+    sit in the pore part beside d1's term, and cancel in the difference. Reported: the
+    criteria of VALIDATION.md are on the pore part itself."""
+    scale = (hi - lo) * size["h_i"] * size["width"]
+    for v in speeds:
+        k, k_se = (pore[(v, hi)] - pore[(v, lo)]) / scale, math.hypot(pore_se[(v, hi)], pore_se[(v, lo)]) / scale
+        err, verdict = within(k, d1, 0.2)
+        table.add("sand_blade", f"cavitating, {v:g} m/s: growth of {part} with the head, ({hi:.0f} - {lo:.0f} Pa) "
+                  f"h_i w, vs d1{beds((v, hi), (v, lo))}", f"{k:.2f}{pm(k_se)}", f"{d1:.2f}", err,
+                  f"{verdict} (20%), reported", False)
+        rest = pore[(v, lo)] - k * lo * size["h_i"] * size["width"]
+        table.add("sand_blade", f"cavitating, {v:g} m/s: the head-independent part of {part} (at zero head on "
+                  f"that line), and the layer's buoyancy in the drained cut (dry - drained)",
+                  f"{rest:.3f} N", f"{dry[v]['fx'] - base[v]['fx']:.3f} N", "-", "reported", False)
+
+
 def sand_rows(table, packings, size, ci):
     runs = packings[0]
     h_i, w = size["h_i"], size["width"]
@@ -265,26 +372,26 @@ def sand_rows(table, packings, size, ci):
     slope, slope_se = slope_of((v1, real), (v2, real))
     tol = 0.5 if ci else 0.15
     ok = abs(slope - 1.0) <= tol
-    table.add("sand_blade", f"non-cavitating: slope of log({part}) vs log v ({v1:g} to {v2:g} m/s)",
+    table.add("sand_blade", f"non-cavitating: slope of log({part}) vs log v ({v1:g} to {v2:g} m/s)"
+              f"{beds((v1, real), (v2, real))}",
               f"{slope:.2f}{pm(slope_se)}", "1", f"{slope - 1:+.2f}", ("pass" if ok else "FAIL") + f" (+-{tol:g})",
               True)
     # Against c1 (Miedema's table for 60 deg, extrapolated to phi 19.7 deg): eps from the
     # bed's porosity n_i and an assumed n_max; k_m the mean of the Kozeny-Carman
     # permeabilities at n_i and n_max, for the case's permeability diameter.
-    c1 = miedema.c1_alpha60(PHI, DELTA, h_b / h_i)
-    eps = (N_MAX - N_I) / (1.0 - N_MAX)
-    k_m = 0.5 * (kozeny_carman(N_I, size['perm_d']) + kozeny_carman(N_MAX, size['perm_d'])) * miedema.RHO_W * miedema.G / MU_W
+    c1, eps, k_m = c1_terms(size)
     for v in speeds:
         ref = miedema.non_cavitating(c1, v, eps, h_i, w, k_m)
         got = pore[(v, real)]
         err, verdict = within(got, ref, 0.3)
         table.add("sand_blade", f"non-cavitating at {v:g} m/s: {part} vs c1 = {c1:.2f}, eps {eps:.3f}, "
-                  f"k_m {k_m:.2g} m/s", f"{got:.3f}{pm(pore_se[(v, real)])} N", f"{ref:.3f} N", err,
+                  f"k_m {k_m:.2g} m/s{beds((v, real))}", f"{got:.3f}{pm(pore_se[(v, real)])} N", f"{ref:.3f} N", err,
                   verdict + " (30%)", False)
     for v in speeds:
         r = by[(v, real)]
         cav = " (cavitated)" if r.get("cavitated_volume", 0) > 0 else ""
-        table.add("sand_blade", f"non-cavitating at {v:g} m/s: {part}, and the water's direct part{cav}",
+        table.add("sand_blade", f"non-cavitating at {v:g} m/s: {part}, and the water's direct part{cav} "
+                  "(the case's bed)",
                   f"{r['fx'] - base[v]['fx']:.3f} N ({r['water_fx']:.3f} N)", "-", "-", "reported", False)
     # Cavitating: the pore part F = d1 (head) h_i w, independent of speed, proportional
     # to the head.
@@ -329,6 +436,8 @@ def sand_rows(table, packings, size, ci):
                       f"{100 * (ratio / ref - 1):+.0f}%" if math.isfinite(ratio) else "-",
                       ("pass" if ok else "FAIL") + ((" (grows: direction)" if enforced else " (grows, reported only)")
                                                     if ci else " (20%)"), enforced)
+        if not ci:
+            marginal_rows(table, pore, pore_se, lo, hi, speeds, size, d1, part, beds, dry, base)
 
 
 def main():
@@ -345,6 +454,10 @@ def main():
     if "sand" in a.cases:
         packings = sand_runs(a, size)
         sand_rows(table, packings, size, a.size == "ci")
+        if "depth" in size:
+            depth_rows(table, packings, sand_runs(a, size, size["depth"]), size)
+        if "fast" in size:
+            fast_rows(table, packings[0], sand_runs(a, size, size["fast"])[0])
         if a.size == "full":
             layer_rows(table, packings[0], os.path.join(a.runs, "sand_blade"), size)
     if "rock" in a.cases:
