@@ -96,7 +96,7 @@ fluid:
   water_depth: 0
   permeability_diameter: 12e-6   # Kozeny-Carman: about 1e-13 m^2 in the packed bed, as rock_linear_cut
   cell_size: 4.2e-3          # two grain diameters
-  coupling_interval: 25      # limit 32 steps (the start-up report); the edge moves 5 um between solves
+  coupling_interval: 15      # the start-up limit (32) is not conservative here: README.md "Pore water"
   boundary: {x_lo: ambient, x_hi: no_flow, z_hi: ambient}
 guards:                      # as the virtual lab's and rock_linear_cut's
   max_speed: 500
