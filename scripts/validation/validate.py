@@ -281,8 +281,8 @@ def depth_rows(table, packings, shallow, size):
     h_i, h_s, w = size["h_i"], d["h_i"], size["width"]
     for v in d["speeds"]:
         parts = []
-        for runs, hv in ((packings, h_i), (shallow, h_s)):
-            base, kind = pore_reference(runs[0], [v])
+        for runs in (packings, shallow):
+            kind = pore_reference(runs[0], [v])[1]
             pore, se, count, each = pooled_pore_parts(runs, [v], kind)
             real = max(k[1] for k in pore if k[0] == v)
             parts.append((pore[(v, real)], se[(v, real)], count[(v, real)], each[(v, real)], kind))
@@ -324,7 +324,7 @@ def marginal_rows(table, pore, pore_se, lo, hi, speeds, size, d1, part, beds, dr
                   f"{verdict} (20%), reported", False)
         rest = pore[(v, lo)] - k * lo * size["h_i"] * size["width"]
         table.add("sand_blade", f"cavitating, {v:g} m/s: the head-independent part of {part} (at zero head on "
-                  f"that line), and the layer's buoyancy in the drained cut (dry - drained)",
+                  f"that line), and the layer's buoyancy in the drained cut (dry - drained, the case's bed)",
                   f"{rest:.3f} N", f"{dry[v]['fx'] - base[v]['fx']:.3f} N", "-", "reported", False)
 
 
