@@ -44,11 +44,13 @@ def main():
     ap.add_argument("--z-top", type=float, default=Z_TOP, help="the water surface's height in the deck [m]")
     ap.add_argument("--z-cut", type=float, default=Z_CUT, help="the middle of the cut layer [m]")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--bed", default=None, help="the settled bed to start from, prepared there if missing "
+                    "(default RUNS/bed.h5; another sweep's bed for other tools or speeds on the same packing)")
     a = ap.parse_args()
     common = dict(s.split("=", 1) for s in a.set)
     os.makedirs(a.runs, exist_ok=True)
 
-    bed = os.path.abspath(os.path.join(a.runs, "bed.h5"))  # a deck resolves relative paths from its folder
+    bed = os.path.abspath(a.bed or os.path.join(a.runs, "bed.h5"))  # a deck resolves relative paths from its folder
     if not os.path.exists(bed):
         print("preparing the bed", flush=True)
         cut_runs.run(a.deck, bed, common, a.np, command="prepare")

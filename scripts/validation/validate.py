@@ -26,7 +26,6 @@ import argparse
 import datetime
 import math
 import os
-import shutil
 import subprocess
 import sys
 
@@ -102,13 +101,11 @@ def sand_runs(a, size, variant=None):
             speeds, heads, z_cut = size["speeds"], size["packing_heads"] if seed else size["heads"], size["z_cut"]
         summary = os.path.join(folder, "summary.json")
         if not (a.reuse and os.path.exists(summary)):
-            bed, own_bed = os.path.join(folder, "bed.h5"), os.path.join(a.runs, name, "bed.h5")
-            if variant and os.path.exists(own_bed) and not os.path.exists(bed):
-                os.makedirs(folder, exist_ok=True)
-                shutil.copy(own_bed, bed)  # the tool and its speed do not enter the bed's preparation
             cmd = [sys.executable, os.path.join(ROOT, "cases", "sand_blade", "sweep.py"), "--runs", folder,
                    "--np", str(a.np), "--travel", str(size["travel"]), "--z-top", str(size["z_top"]),
                    "--z-cut", str(z_cut), "--speeds", *map(str, speeds), "--heads", *heads]
+            if variant:  # the packing's own bed: the tool and its speed do not enter its preparation
+                cmd += ["--bed", os.path.abspath(os.path.join(a.runs, name, "bed.h5"))]
             for k, v in sets.items():
                 cmd += ["--set", f"{k}={v}"]
             subprocess.run(cmd, check=True)
@@ -121,7 +118,7 @@ def layer_rows(table, runs, folder, size):
     dry and the non-cavitating cuts (dilatancy.py), against the bed in situ, and the c1
     formula with the dilatancy the dry layer shows instead of the assumed one."""
     h_i, w = size["h_i"], size["width"]
-    c1 = miedema.c1_alpha60(PHI, DELTA, size["blade"] * math.sin(math.radians(ALPHA)) / h_i)
+    c1 = c1_terms(size)[0]
     edge, _, _, period = dilatancy.blade_frame(os.path.join(folder, next(iter(runs))))
     n_i = dilatancy.in_situ(os.path.join(folder, "bed.h5"), edge[2], period)[0]
     real = max(r["head"] for r in runs.values() if water(r) == "darcy")
@@ -244,6 +241,15 @@ def pooled_pore_parts(packings, speeds, kind):
     return pore, se, {k: len(xs) for k, xs in each.items()}, {k: [x for x, _ in xs] for k, xs in each.items()}
 
 
+def log_slope(x1, f1, x2, f2, e1=math.nan, e2=math.nan):
+    """The log-log slope of f from (x1, f1) to (x2, f2) and its standard error from those
+    of f1 and f2 (relative errors in quadrature); nan where a value is not positive."""
+    if f1 <= 0 or f2 <= 0:
+        return math.nan, math.nan
+    ln = math.log(x2 / x1)
+    return math.log(f2 / f1) / ln, math.hypot(e1 / f1, e2 / f2) / ln
+
+
 def c1_terms(size):
     """Miedema's c1 for the case's 60 deg blade at its h_b / h_i (the same at half depth:
     the blade is scaled alike), the assumed dilatancy eps and the mean permeability k_m
@@ -264,10 +270,8 @@ def fast_rows(table, runs, fast):
     kind = pore_reference(both, speeds)[1]
     pore, se, _, _ = pooled_pore_parts([both], speeds, kind)
     for h in sorted({r["head"] for r in fast.values() if water(r) == "darcy"}):
-        f1, f2 = pore[(v1, h)], pore[(v2, h)]
-        ln = math.log(v2 / v1)
-        sl = math.log(f2 / f1) / ln if f1 > 0 and f2 > 0 else math.nan
-        sl_se = math.hypot(se[(v1, h)] / f1, se[(v2, h)] / f2) / ln
+        f2 = pore[(v2, h)]
+        sl, sl_se = log_slope(v1, pore[(v1, h)], v2, f2, se[(v1, h)], se[(v2, h)])
         table.add("sand_blade", f"cavitating, head {h:.0f} Pa: speed slope of F_wet - F_{kind} ({v1:g} to {v2:g} "
                   f"m/s, the case's bed; {v2:g} m/s: {f2:.3f}{pm(se[(v2, h)])} N)", f"{sl:.2f}{pm(sl_se)}", "0",
                   f"{sl:+.2f}", ("pass" if abs(sl) <= 0.1 else "FAIL") + " (+-0.1), reported", False)
@@ -287,9 +291,7 @@ def depth_rows(table, packings, shallow, size):
             real = max(k[1] for k in pore if k[0] == v)
             parts.append((pore[(v, real)], se[(v, real)], count[(v, real)], each[(v, real)], kind))
         (f1, e1, n1, x1, kind), (f2, e2, n2, x2, _) = parts
-        ln = math.log(h_i / h_s)
-        slope = math.log(f1 / f2) / ln if f1 > 0 and f2 > 0 else math.nan
-        slope_se = math.hypot(e1 / f1, e2 / f2) / ln
+        slope, slope_se = log_slope(h_s, f2, h_i, f1, e2, e1)
         n = min(n1, n2)
         beds = f" ({n} packings)" if n > 1 else ""
         ok = abs(slope - 2.0) <= 0.2
@@ -297,7 +299,7 @@ def depth_rows(table, packings, shallow, size):
                   f"({1e3 * h_s:g} to {1e3 * h_i:g} mm, blade alike){beds}", f"{slope:.2f}{pm(slope_se)}", "2",
                   f"{slope - 2:+.2f}", ("pass" if ok else "FAIL") + " (+-0.2)", True)
         if n1 == n2 and n > 1:
-            each_slope = [math.log(a / b) / ln if a > 0 and b > 0 else math.nan for a, b in zip(x1, x2)]
+            each_slope = [log_slope(h_s, b, h_i, a)[0] for a, b in zip(x1, x2)]
             table.add("sand_blade", f"non-cavitating at {v:g} m/s: depth slope, each packing",
                       ", ".join(f"{x:.2f}" for x in each_slope), "2", "-", "reported", False)
         c1, eps, k_m = c1_terms(size)
@@ -361,12 +363,8 @@ def sand_rows(table, packings, size, ci):
         n = min(count[k1], count[k2 or k1])
         return f" ({n} packings)" if n > 1 else ""
 
-    def slope_of(k1, k2):
-        f1, f2 = pore[k1], pore[k2]
-        if f1 <= 0 or f2 <= 0:
-            return math.nan, math.nan
-        ln = math.log(k2[0] / k1[0])
-        return math.log(f2 / f1) / ln, math.hypot(pore_se[k1] / f1, pore_se[k2] / f2) / ln
+    def slope_of(k1, k2):  # over the speed, from one (speed, head) to another
+        return log_slope(k1[0], pore[k1], k2[0], pore[k2], pore_se[k1], pore_se[k2])
 
     # Non-cavitating (real atmosphere): the pore part doubles with the speed.
     slope, slope_se = slope_of((v1, real), (v2, real))
@@ -413,8 +411,7 @@ def sand_rows(table, packings, size, ci):
                   ("pass" if abs(sl) <= 0.1 else "FAIL") + " (+-0.1" + (", reported only at CI size)" if ci else ")"),
                   not ci)
         if min(count[(v1, h)], count[(v2, h)]) > 1 and count[(v1, h)] == count[(v2, h)]:
-            slopes = [math.log(f2 / f1) / math.log(v2 / v1) if f1 > 0 and f2 > 0 else math.nan
-                      for f1, f2 in zip(each[(v1, h)], each[(v2, h)])]
+            slopes = [log_slope(v1, f1, v2, f2)[0] for f1, f2 in zip(each[(v1, h)], each[(v2, h)])]
             table.add("sand_blade", f"cavitating, head {h:.0f} Pa: speed slope of {part}, each packing",
                       ", ".join(f"{x:.2f}" for x in slopes), "0", "-", "reported", False)
     if len(cav_heads) >= 2:
