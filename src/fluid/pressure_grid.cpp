@@ -432,6 +432,7 @@ void PressureGrid::compute_gradients() {
         const PetscInt step = side == 0 ? -1 : 1;
         const PetscInt nb = at[d] + step;
         double face_grad = rho * g[d], face_kappa = kc;  // NoFlow: the flux vanishes
+        double share = 1.0;  // of the face's driving that falls in this half of the cell
         if (!spec_.periodic[du] && (nb < 0 || nb >= spec_.cells[du])) {
           const FluidFaceBC& bc = spec_.faces[static_cast<std::size_t>(2 * d + side)];
           if (bc.kind == FluidFaceBC::Kind::Pressure || bc.kind == FluidFaceBC::Kind::Ambient) {
@@ -445,11 +446,18 @@ void PressureGrid::compute_gradients() {
           PetscInt o[3] = {i, j, k};
           o[d] = nb;
           const double ko = kap(o[0], o[1], o[2]);
-          if (kc > spec_.sealed_permeability && ko > spec_.sealed_permeability)
+          if (kc > spec_.sealed_permeability && ko > spec_.sealed_permeability) {
             face_grad = static_cast<double>(step) * (p(o[0], o[1], o[2]) - pc) / h[d];
+            // The flux is continuous across the face, so each half cell drops the
+            // share of the face's driving that its resistance h / (2 kappa) carries:
+            // this half's gradient is rho g - mu q / kc. A central difference would give
+            // an open cell beside a bed half the bed's drop, which its few grains (the
+            // force per solid volume divides by 1 - n) could not bear.
+            share = 2.0 * ko / (kc + ko);
+          }
           face_kappa = harmonic(kc, ko);
         }
-        grad_sum += face_grad;
+        grad_sum += rho * g[d] + share * (face_grad - rho * g[d]);
         flux_sum += -face_kappa / mu * (face_grad - rho * g[d]);
       }
       (*grad[d])(i, j, k) = 0.5 * grad_sum;

@@ -235,15 +235,18 @@ TEST(Coupling, RigidTranslationMakesNoPressure) {
 }
 
 struct ColumnResult {
-  double gradient = 0.0;   ///< -dp/dz over the bed interior [Pa/m]
-  double porosity = 0.0;   ///< exact porosity of the lattice
-  double bed_force = 0.0;  ///< sum of fluid forces on the grains, along z [N]
-  double drop_area = 0.0;  ///< (p below the bed - p above) x cross-section [N]
+  double gradient = 0.0;     ///< -dp/dz over the bed interior [Pa/m]
+  double porosity = 0.0;     ///< exact porosity of the lattice
+  double bed_force = 0.0;    ///< sum of fluid forces on the grains, along z [N]
+  double drop_area = 0.0;    ///< (p below the bed - p above) x cross-section [N]
+  double bed_grain = 0.0;    ///< mean fluid force along z on a grain of the bed [N]
+  double loose_grain = 0.0;  ///< the same on the loose grains above it [N]
 };
 
 // Simple cubic lattice of touching 0.5 mm grains, 6 x 6 across a periodic column and 24
 // layers high, with open water above and below; a Darcy flux enters at the bottom.
-ColumnResult packed_column(DragClosure closure, double flux, int exchanges) {
+// `loose` grains (up to 4) may lie in the open cell on top of the bed, not touching it.
+ColumnResult packed_column(DragClosure closure, double flux, int exchanges, int loose = 0) {
   constexpr double d = 0.5e-3;
   constexpr int across = 6, layers = 24;
   const double h = 3.0 * d, z_bed = 4 * h;
@@ -259,6 +262,10 @@ ColumnResult packed_column(DragClosure closure, double flux, int exchanges) {
   for (int k = 0; k < layers; ++k)
     for (int j = 0; j < across; ++j)
       for (int i = 0; i < across; ++i) x.emplace_back((i + 0.5) * d, (j + 0.5) * d, z_bed + (k + 0.5) * d);
+  const std::size_t n_bed = x.size();
+  for (int g = 0; g < loose; ++g)
+    x.emplace_back((0.25 + 0.5 * (g % 2)) * across * d, (0.25 + 0.5 * (g / 2)) * across * d,
+                   z_bed + layers * d + 0.75 * h);
   ParticleStore p = deal(x, 0.5 * d);
   PoreCoupling coupling(MPI_COMM_WORLD, spec);
   coupling.set_hydrostatic_pressure();
@@ -286,9 +293,16 @@ ColumnResult packed_column(DragClosure closure, double flux, int exchanges) {
   out.gradient = -(sums[4] * sums[3] - sums[0] * sums[1]) / (sums[4] * sums[2] - sums[0] * sums[0]);
   // Open-water cells carry no drop: the pressure below minus above is the bed's.
   out.drop_area = (below - above) * (across * d) * (across * d);
-  double fz = 0.0;
-  for (std::size_t i = 0; i < p.n_owned(); ++i) fz += p.fluid_force[i][2] - p.fluid_drag[i] * p.v[i][2];
+  double fz = 0.0, f_loose = 0.0;
+  for (std::size_t i = 0; i < p.n_owned(); ++i) {
+    const double f = p.fluid_force[i][2] - p.fluid_drag[i] * p.v[i][2];
+    fz += f;
+    if (static_cast<std::size_t>(p.gid[i]) >= n_bed) f_loose += f;
+  }
   out.bed_force = global_sum(fz);
+  f_loose = global_sum(f_loose);
+  out.bed_grain = (out.bed_force - f_loose) / static_cast<double>(n_bed);
+  out.loose_grain = loose > 0 ? f_loose / loose : 0.0;
   return out;
 }
 
@@ -305,6 +319,21 @@ TEST(Coupling, PackedColumnFollowsDarcyWithKozenyCarman) {
   if (rank() == 0)
     std::printf("Darcy-KC column: gradient %.6g Pa/m (expected %.6g, ratio %.4f), bed force / drop %.4f\n",
                 r.gradient, expected, r.gradient / expected, r.bed_force / r.drop_area);
+}
+
+// Loose grains on top of a bed, in a cell of open water, bear their own drag: far less
+// than a bed grain's share of the drop (Darcy at n ~ 0.85 against 0.48: about a tenth).
+// The bed cell's drop is its own; were half of it given to the open cell (a central
+// difference), the few grains there would take more than a bed grain's load (1.1 times).
+TEST(Coupling, LooseGrainsAboveABedBearOnlyTheirOwnDrag) {
+  const ColumnResult r = packed_column(DragClosure::Darcy, 1e-3, 2, 4);
+  EXPECT_GT(r.bed_grain, 0.0);
+  EXPECT_LT(r.loose_grain, 0.25 * r.bed_grain)
+      << "loose " << r.loose_grain << " N, bed " << r.bed_grain << " N";
+  EXPECT_NEAR(r.bed_force / r.drop_area, 1.0, 0.01);  // the drop is still taken in full
+  if (rank() == 0)
+    std::printf("loose grains: %.4g N each, bed grains %.4g N (ratio %.3f), all grains / drop %.4f\n",
+                r.loose_grain, r.bed_grain, r.loose_grain / r.bed_grain, r.bed_force / r.drop_area);
 }
 
 TEST(Coupling, PackedColumnFollowsErgunAtHigherFlux) {

@@ -143,9 +143,10 @@ class PressureGrid {
   /// Whether the cell's pressure sits at the vapour bound.
   bool cavitated(double pressure) const;
 
-  /// Cell-centred pressure gradient (GradX..Z, the mean of the cell's two face
-  /// gradients, boundary conditions included) and Darcy flux (FluxX..Z, the mean of the
-  /// two face fluxes) from the current pressure and permeability (collective).
+  /// Cell-centred pressure gradient (GradX..Z, the mean of the gradients in the cell's
+  /// two halves, each face's drop shared by the two cells in proportion to their
+  /// resistance 1 / kappa; boundary conditions included) and Darcy flux (FluxX..Z, the
+  /// mean of the two face fluxes) from the current pressure and permeability (collective).
   void compute_gradients();
   /// out = div(fx, fy, fz) by face values (mean of the two cells); a NoFlow face has no
   /// normal component, an open face takes the cell's value; periodic axes wrap (collective).
