@@ -10,6 +10,7 @@
 #include "kerf/core/error.hpp"
 #include "kerf/core/log.hpp"
 #include "kerf/core/version.hpp"
+#include "kerf/coupling/oscillation_watch.hpp"
 #include "kerf/io/checkpoint.hpp"
 #include "kerf/io/run_info.hpp"
 #include "kerf/setup/bond_setup.hpp"
@@ -235,6 +236,8 @@ nlohmann::json run_json(const Deck& deck, const Simulation& sim, const Engine& e
     fluid["coupling_limit_kind"] = fl.undrained ? "undrained" : "drained";
     fluid["coupling_forced_unstable"] = fl.forced_unstable;
     fluid["exchanges"] = st.exchanges;
+    fluid["pressure_oscillation_longest_flips"] = st.oscillation_flips;
+    fluid["pressure_oscillation_flips_stop"] = OscillationWatch::kFlipsNeeded;
     fluid["seconds_coarse_grain"] = st.seconds_coarse_grain;
     fluid["seconds_solve"] = st.seconds_solve;
     fluid["seconds_interpolate"] = st.seconds_interpolate;

@@ -48,5 +48,5 @@ kerf_add_module(fluid
 
 # Particles <-> pore-pressure grid: coarse-graining, drag closures, held forces.
 kerf_add_module(coupling
-  SOURCES coupling/pore_coupling.cpp coupling/tool_cells.cpp
+  SOURCES coupling/oscillation_watch.cpp coupling/pore_coupling.cpp coupling/tool_cells.cpp
   DEPENDS kerf_particles kerf_fluid)

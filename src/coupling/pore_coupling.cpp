@@ -5,7 +5,10 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <optional>
+#include <sstream>
 
+#include "kerf/core/error.hpp"
 #include "kerf/coupling/smoothing_kernel.hpp"
 
 namespace kerf {
@@ -471,8 +474,64 @@ void PoreCoupling::exchange(ParticleStore& p, std::span<const ToolShape> tools, 
   stats_.p_max = grid_->max(FluidField::Pressure);
   stats_.cavitated_volume = grid_->cavitated_volume();
   stats_.seconds_solve += seconds_since(t0);
+  watch_oscillation(dt_couple);
   interpolate(p);
   ++stats_.exchanges;
+}
+
+void PoreCoupling::watch_oscillation(double dt_couple) {
+  const FluidGridSpec& g = spec_.grid;
+  watched_pressure_.clear();
+  watched_ambient_.clear();
+  watched_cells_.clear();
+  grid_->visit(FluidField::Pressure, [&](int i, int j, int k, double v) {
+    watched_pressure_.push_back(v);
+    // The still water's pressure there, and not less than the vapour pressure: a cell's
+    // scale for a swing no stable exchange makes.
+    const double still = g.hydrostatic.pressure_at(grid_->centre(i, j, k), g.gravity, g.water_density);
+    watched_ambient_.push_back(std::max(still, spec_.cavitation ? spec_.vapour_pressure : 0.0));
+    watched_cells_.push_back({i, j, k});
+  });
+  const std::optional<OscillationAlarm> alarm = watch_.observe(watched_pressure_, watched_ambient_);
+  // One reduction: the worst swing over its ambient (0 if none) and the longest run of flips.
+  double local[2] = {alarm ? std::abs(alarm->change) / alarm->ambient : 0.0,
+                     static_cast<double>(watch_.longest_run())};
+  double global[2] = {0.0, 0.0};
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, comm_);
+  stats_.oscillation_flips = static_cast<int>(global[1]);
+  if (global[0] <= 0.0) return;
+  int rank = 0;
+  MPI_Comm_rank(comm_, &rank);
+  struct {
+    double swing;
+    int rank;
+  } mine{local[0], rank}, worst{};
+  MPI_Allreduce(&mine, &worst, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm_);
+  // The owner's cell, its change, ambient pressure and flips, to every rank.
+  double cell[7] = {};
+  if (rank == worst.rank) {
+    const std::array<int, 3>& c = watched_cells_[alarm->cell];
+    cell[0] = c[0];
+    cell[1] = c[1];
+    cell[2] = c[2];
+    cell[3] = alarm->change;
+    cell[4] = alarm->ambient;
+    cell[5] = alarm->flips;
+    cell[6] = watched_pressure_[alarm->cell];
+  }
+  MPI_Bcast(cell, 7, MPI_DOUBLE, worst.rank, comm_);
+  const Vec3 x =
+      grid_->centre(static_cast<int>(cell[0]), static_cast<int>(cell[1]), static_cast<int>(cell[2]));
+  std::ostringstream msg;
+  msg.precision(4);
+  msg << "the pore pressure oscillates with growing amplitude in cell (" << cell[0] << ", " << cell[1] << ", "
+      << cell[2] << ") at (" << x.transpose() << ") m: its change flipped sign at each of the last "
+      << cell[5] << " exchanges, larger each time, and is now " << cell[3] << " Pa (pressure " << cell[6]
+      << " Pa), more than " << OscillationWatch::kSwingShare << " of the still water's " << cell[4]
+      << " Pa there. An exchange every " << dt_couple
+      << " s is unstable for this bed (the start-up limit leaves out bond and skeleton stiffness: "
+         "doc/pore_water.md); a smaller fluid.coupling_interval keeps it stable";
+  throw GuardError(msg.str());
 }
 
 std::vector<Vec3> PoreCoupling::tool_forces(std::span<const ToolShape> tools) {

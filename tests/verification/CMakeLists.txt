@@ -106,6 +106,16 @@ add_test(NAME coupling_stability_limit_both_sides_grain_size_drag
           ${KERF_PY} ${SUPPORT}/coupled_check.py 0.2 fluid.grain_drag=grain_size)
 set_tests_properties(coupling_stability_limit_both_sides_grain_size_drag PROPERTIES LABELS "verification;mpi"
   PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+# Forced four times past the limit (23 steps), the exchange's period-two mode grows: the
+# oscillation watch stops the run (exit 3) and names the cell; at the limit (the test
+# above) no cell flips more than a few times in a row, against the 16 the watch needs.
+add_test(NAME coupling_oscillation_watch_stops_a_forced_run
+  COMMAND bash -c "rm -rf '${CWORK}/oscillation' && ${MPIEXEC_EXECUTABLE} --oversubscribe -np 2 $<TARGET_FILE:kerf> run \
+'${COUPLED}/stability.yaml' --out '${CWORK}/oscillation' -q --set fluid.coupling_interval=92 \
+--set fluid.allow_unstable_coupling=true > '${CWORK}/oscillation.log' 2>&1; code=$?; cat '${CWORK}/oscillation.log'; \
+[ $code -eq 3 ] && grep -q 'pore pressure oscillates with growing amplitude in cell' '${CWORK}/oscillation.log'")
+set_tests_properties(coupling_oscillation_watch_stops_a_forced_run PROPERTIES LABELS "verification;mpi" PROCESSORS 2
+  ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
 # The limit followed through the run: a plate packs a loose lattice; warned past it only.
 add_test(NAME coupling_limit_followed_as_the_bed_packs
   COMMAND ${SUPPORT}/coupling_limit_followed_check.sh $<TARGET_FILE:kerf> ${COUPLED}/press.yaml

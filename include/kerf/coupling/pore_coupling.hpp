@@ -33,6 +33,7 @@
 
 #include "kerf/coupling/coupling_limit.hpp"
 #include "kerf/coupling/drag_closure.hpp"
+#include "kerf/coupling/oscillation_watch.hpp"
 #include "kerf/coupling/smoothing_kernel.hpp"
 #include "kerf/coupling/tool_cells.hpp"
 #include "kerf/fluid/permeability.hpp"
@@ -72,6 +73,9 @@ struct CouplingStats {
   double densest_porosity = 1.0;  ///< smallest skeleton-cell porosity of the last exchange (this rank)
   double seconds_coarse_grain = 0.0, seconds_solve = 0.0, seconds_interpolate = 0.0;
   std::int64_t exchanges = 0;
+  /// The most growing sign flips in a row of any cell's pressure change (all ranks):
+  /// OscillationWatch stops the run at kFlipsNeeded with a swing past its share.
+  int oscillation_flips = 0;
 };
 
 class PoreCoupling {
@@ -115,11 +119,17 @@ class PoreCoupling {
   /// Kozeny-Carman at a grain's own diameter (grain_size_drag).
   double grain_size_permeability(double porosity, double diameter) const;
   CellWindow clamp_window(const std::array<double, 3>& lo_cell, const std::array<double, 3>& hi_cell) const;
+  /// Feeds the new pressure to the watch; throws GuardError on every rank when a cell on
+  /// any rank oscillates with growing amplitude (collective).
+  void watch_oscillation(double dt_couple);
 
   CouplingSpec spec_;
   MPI_Comm comm_;
   std::unique_ptr<PressureGrid> grid_;
   CouplingStats stats_;
+  OscillationWatch watch_;
+  std::vector<double> watched_pressure_, watched_ambient_;
+  std::vector<std::array<int, 3>> watched_cells_;
   std::vector<double> window_values_, cell_major_;
   /// The kernel spans of coarse_grain(), three per owned grain, reused by interpolate().
   class StoredSpans {
