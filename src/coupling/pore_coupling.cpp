@@ -480,18 +480,18 @@ void PoreCoupling::exchange(ParticleStore& p, std::span<const ToolShape> tools, 
 }
 
 void PoreCoupling::watch_oscillation(double dt_couple) {
-  const FluidGridSpec& g = spec_.grid;
+  if (watched_cells_.empty()) {  // the owned cells and their still water do not change
+    const FluidGridSpec& g = spec_.grid;
+    grid_->visit(FluidField::Pressure, [&](int i, int j, int k, double) {
+      // The still water's pressure there, and not less than the vapour pressure: a cell's
+      // scale for a swing no stable exchange makes.
+      const double still = g.hydrostatic.pressure_at(grid_->centre(i, j, k), g.gravity, g.water_density);
+      watched_ambient_.push_back(std::max(still, spec_.cavitation ? spec_.vapour_pressure : 0.0));
+      watched_cells_.push_back({i, j, k});
+    });
+  }
   watched_pressure_.clear();
-  watched_ambient_.clear();
-  watched_cells_.clear();
-  grid_->visit(FluidField::Pressure, [&](int i, int j, int k, double v) {
-    watched_pressure_.push_back(v);
-    // The still water's pressure there, and not less than the vapour pressure: a cell's
-    // scale for a swing no stable exchange makes.
-    const double still = g.hydrostatic.pressure_at(grid_->centre(i, j, k), g.gravity, g.water_density);
-    watched_ambient_.push_back(std::max(still, spec_.cavitation ? spec_.vapour_pressure : 0.0));
-    watched_cells_.push_back({i, j, k});
-  });
+  grid_->visit(FluidField::Pressure, [&](int, int, int, double v) { watched_pressure_.push_back(v); });
   const std::optional<OscillationAlarm> alarm = watch_.observe(watched_pressure_, watched_ambient_);
   // One reduction: the worst swing over its ambient (0 if none) and the longest run of flips.
   double local[2] = {alarm ? std::abs(alarm->change) / alarm->ambient : 0.0,

@@ -128,7 +128,9 @@ class PoreCoupling {
   std::unique_ptr<PressureGrid> grid_;
   CouplingStats stats_;
   OscillationWatch watch_;
-  std::vector<double> watched_pressure_, watched_ambient_;
+  std::vector<double> watched_pressure_;
+  /// The owned cells in visit order and their still-water pressure, taken once.
+  std::vector<double> watched_ambient_;
   std::vector<std::array<int, 3>> watched_cells_;
   std::vector<double> window_values_, cell_major_;
   /// The kernel spans of coarse_grain(), three per owned grain, reused by interpolate().
