@@ -7,7 +7,7 @@ cd "$root"
 
 packages=(
   build-essential cmake pkg-config git
-  libopenmpi-dev openmpi-bin petsc-dev libhdf5-openmpi-dev libmetis-dev
+  libopenmpi-dev openmpi-bin petsc-dev libblas3 liblapack3 libhdf5-openmpi-dev libmetis-dev
   libeigen3-dev libvtk9-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-scipy python3-matplotlib python3-h5py python3-yaml

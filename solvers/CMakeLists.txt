@@ -2,7 +2,7 @@
 add_library(kerf_engine STATIC engine.cpp sample_preparation.cpp run_output.cpp run_command.cpp tool_wear.cpp
             prepare_command.cpp info_command.cpp)
 target_include_directories(kerf_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kerf_engine PUBLIC kerf_setup kerf_io PkgConfig::PETSC)
+target_link_libraries(kerf_engine PUBLIC kerf_setup kerf_io kerf_petsc)
 kerf_set_flags(kerf_engine)
 
 # The executable carries the commit it was built from (the libraries keep configure

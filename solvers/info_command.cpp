@@ -11,10 +11,21 @@
 #include "commands.hpp"
 #include "kerf/contact/contact_models.hpp"
 #include "kerf/core/error.hpp"
+#include "kerf/core/loaded_libraries.hpp"
 #include "kerf/core/version.hpp"
 #include "kerf/setup/deck_schema.hpp"
 
 namespace kerf {
+
+namespace {
+
+std::string blas_line() {
+  std::string line;
+  for (const std::string& path : loaded_blas()) line += (line.empty() ? "" : ", ") + path;
+  return line.empty() ? "none loaded" : line;
+}
+
+}  // namespace
 
 int info_command(bool deck_reference) {
   int rank = 0;
@@ -35,6 +46,7 @@ int info_command(bool deck_reference) {
     << "MPI         " << mpi_line << "\n"
     << "PETSc       " << PETSC_VERSION_MAJOR << "." << PETSC_VERSION_MINOR << "." << PETSC_VERSION_SUBMINOR
     << "\n"
+    << "BLAS        " << blas_line() << "\n"
     << "HDF5        " << H5_VERS_MAJOR << "." << H5_VERS_MINOR << "." << H5_VERS_RELEASE << " (parallel)\n"
     << "METIS       " << METIS_VER_MAJOR << "." << METIS_VER_MINOR << "." << METIS_VER_SUBMINOR << "\n"
     << "VTK         " << vtkVersion::GetVTKVersion() << "\n"

@@ -8,6 +8,7 @@
 #include "engine.hpp"
 #include "kerf/core/deck.hpp"
 #include "kerf/core/error.hpp"
+#include "kerf/core/loaded_libraries.hpp"
 #include "kerf/core/log.hpp"
 #include "kerf/core/version.hpp"
 #include "kerf/coupling/oscillation_watch.hpp"
@@ -191,6 +192,8 @@ nlohmann::json run_json(const Deck& deck, const Simulation& sim, const Engine& e
   nlohmann::json j;
   j["kerf_version"] = version();
   j["git"] = git_describe();
+  // PETSc's reductions round as the loaded BLAS does, and a run's trajectory follows them.
+  j["blas"] = loaded_blas();
   j["ranks"] = sim.comm.size();
   j["deck"] = yaml_to_json(deck.resolved());
   j["model"] = {{"contact", std::string(contact_model_name(sim.model))},

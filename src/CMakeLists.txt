@@ -1,6 +1,6 @@
 # One static library per module; DEPENDS mirrors the module DAG of doc/architecture.md.
 kerf_add_module(core
-  SOURCES core/log.cpp core/box.cpp core/schema.cpp core/deck.cpp core/version.cpp
+  SOURCES core/log.cpp core/box.cpp core/schema.cpp core/deck.cpp core/version.cpp core/loaded_libraries.cpp
   DEPENDS Eigen3::Eigen yaml-cpp)
 target_compile_definitions(kerf_core PRIVATE
   KERF_VERSION="${PROJECT_VERSION}" KERF_GIT_DESCRIBE="${KERF_GIT_DESCRIBE}"
@@ -44,7 +44,7 @@ vtk_module_autoinit(TARGETS kerf_io MODULES ${VTK_LIBRARIES})
 # Pore pressure on a PETSc DMDA grid; knows nothing of particles.
 kerf_add_module(fluid
   SOURCES fluid/pressure_grid.cpp
-  DEPENDS kerf_core PkgConfig::PETSC MPI::MPI_CXX)
+  DEPENDS kerf_core kerf_petsc MPI::MPI_CXX)
 
 # Particles <-> pore-pressure grid: coarse-graining, drag closures, held forces.
 kerf_add_module(coupling

@@ -56,3 +56,14 @@ add_test(NAME graded_bed_grows_below_the_overlap_guard
           --set particles.generate.radius_max=0.0022 --set particles.generate.settle_time=0.005)
 set_tests_properties(graded_bed_grows_below_the_overlap_guard PROPERTIES LABELS "regression;mpi" TIMEOUT 120
   PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV};KERF_LAUNCH=${MPIEXEC_EXECUTABLE} --oversubscribe -np 2")
+
+# kerf loads Debian's reference BLAS and LAPACK, not whichever libblas.so.3 the system
+# selects (cmake/KerfDependencies.cmake): a run's result must not change when another
+# package switches it to OpenBLAS.
+if(KERF_REFERENCE_BLAS)
+  get_filename_component(reference_blas_dir ${KERF_REFERENCE_BLAS} DIRECTORY)
+  add_test(NAME info_loads_the_reference_blas COMMAND $<TARGET_FILE:kerf> info)
+  set_tests_properties(info_loads_the_reference_blas PROPERTIES LABELS regression TIMEOUT 60
+    ENVIRONMENT "${KERF_TEST_ENV}" PASS_REGULAR_EXPRESSION "BLAS +${reference_blas_dir}/libblas"
+    FAIL_REGULAR_EXPRESSION "openblas")
+endif()

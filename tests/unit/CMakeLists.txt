@@ -1,4 +1,4 @@
-kerf_gtest(test_core SOURCES test_schema.cpp test_deck.cpp DEPENDS kerf_core)
+kerf_gtest(test_core SOURCES test_schema.cpp test_deck.cpp test_loaded_libraries.cpp DEPENDS kerf_core)
 kerf_gtest(test_io SOURCES test_io.cpp DEPENDS kerf_io VTK::IOParallelXML MPI_MAIN)
 kerf_gtest(test_contact_laws SOURCES test_contact_laws.cpp DEPENDS kerf_contact)
 kerf_gtest(test_neighbor SOURCES test_neighbor.cpp DEPENDS kerf_neighbor)
