@@ -237,7 +237,7 @@ void RunOutput::load_crack_log(std::int64_t up_to_step) {
   }
 }
 
-GridBlock RunOutput::cell_block(FluidField field, const std::string& name) const {
+GridBlock RunOutput::owned_block(const std::string& name) const {
   const PressureGrid& grid = sim_.fluid.coupling->grid();
   const CellWindow own = grid.owned();
   GridBlock b;
@@ -247,11 +247,36 @@ GridBlock RunOutput::cell_block(FluidField field, const std::string& name) const
     b.lo[d] = own.lo[d];
     b.n[d] = own.n[d];
   }
-  b.values.resize(own.size());
+  b.values.assign(own.size(), 0.0);
+  return b;
+}
+
+GridBlock RunOutput::cell_block(FluidField field, const std::string& name) const {
+  const PressureGrid& grid = sim_.fluid.coupling->grid();
+  const CellWindow own = grid.owned();
+  GridBlock b = owned_block(name);
   grid.visit(field, [&](int i, int j, int k, double v) {
     b.values[own.index(i - own.lo[0], j - own.lo[1], k - own.lo[2])] = v;
   });
   return b;
+}
+
+void RunOutput::append_watch_blocks(std::vector<GridBlock>& grids) const {
+  const PoreCoupling& coupling = *sim_.fluid.coupling;
+  if (!coupling.watch_started()) return;  // the same on every rank: exchanges are collective
+  const CellWindow own = coupling.grid().owned();
+  GridBlock change = owned_block("oscillation_last_change");
+  GridBlock flips = owned_block("oscillation_flips");
+  GridBlock longest = owned_block("oscillation_longest_flips");
+  coupling.visit_watch([&](int i, int j, int k, double dp, int in_a_row, int most) {
+    const std::size_t at = own.index(i - own.lo[0], j - own.lo[1], k - own.lo[2]);
+    change.values[at] = dp;
+    flips.values[at] = in_a_row;
+    longest.values[at] = most;
+  });
+  grids.push_back(std::move(change));
+  grids.push_back(std::move(flips));
+  grids.push_back(std::move(longest));
 }
 
 void RunOutput::write_vtk() {
@@ -343,7 +368,10 @@ void RunOutput::write_checkpoint_now(const std::filesystem::path& file) {
   if (sim_.comm.root()) std::filesystem::create_directories(file.parent_path());
   sim_.comm.barrier();
   std::vector<GridBlock> grids;
-  if (sim_.fluid.mode == FluidMode::Darcy) grids.push_back(cell_block(FluidField::Pressure, "pressure"));
+  if (sim_.fluid.mode == FluidMode::Darcy) {
+    grids.push_back(cell_block(FluidField::Pressure, "pressure"));
+    append_watch_blocks(grids);
+  }
   write_checkpoint(sim_.comm, file, meta, sim_.particles, pairs, surfaces, grids);
 }
 

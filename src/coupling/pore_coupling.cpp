@@ -479,17 +479,47 @@ void PoreCoupling::exchange(ParticleStore& p, std::span<const ToolShape> tools, 
   ++stats_.exchanges;
 }
 
-void PoreCoupling::watch_oscillation(double dt_couple) {
-  if (watched_cells_.empty()) {  // the owned cells and their still water do not change
-    const FluidGridSpec& g = spec_.grid;
-    grid_->visit(FluidField::Pressure, [&](int i, int j, int k, double) {
-      // The still water's pressure there, and not less than the vapour pressure: a cell's
-      // scale for a swing no stable exchange makes.
-      const double still = g.hydrostatic.pressure_at(grid_->centre(i, j, k), g.gravity, g.water_density);
-      watched_ambient_.push_back(std::max(still, spec_.cavitation ? spec_.vapour_pressure : 0.0));
-      watched_cells_.push_back({i, j, k});
-    });
+void PoreCoupling::take_watched_cells() {
+  if (!watched_cells_.empty()) return;  // the owned cells and their still water do not change
+  const FluidGridSpec& g = spec_.grid;
+  grid_->visit(FluidField::Pressure, [&](int i, int j, int k, double) {
+    // The still water's pressure there, and not less than the vapour pressure: a cell's
+    // scale for a swing no stable exchange makes.
+    const double still = g.hydrostatic.pressure_at(grid_->centre(i, j, k), g.gravity, g.water_density);
+    watched_ambient_.push_back(std::max(still, spec_.cavitation ? spec_.vapour_pressure : 0.0));
+    watched_cells_.push_back({i, j, k});
+  });
+}
+
+void PoreCoupling::visit_watch(const std::function<void(int, int, int, double, int, int)>& f) const {
+  if (!watch_.started()) return;
+  const auto change = watch_.last_change();
+  const auto flips = watch_.flips();
+  const auto longest = watch_.longest_by_cell();
+  for (std::size_t c = 0; c < watched_cells_.size(); ++c)
+    f(watched_cells_[c][0], watched_cells_[c][1], watched_cells_[c][2], change[c], flips[c], longest[c]);
+}
+
+void PoreCoupling::restore_watch(const std::function<std::array<double, 3>(int, int, int)>& state) {
+  take_watched_cells();
+  watched_pressure_.clear();
+  grid_->visit(FluidField::Pressure, [&](int, int, int, double v) { watched_pressure_.push_back(v); });
+  std::vector<double> change;
+  std::vector<int> flips, longest;
+  for (const std::array<int, 3>& c : watched_cells_) {
+    const std::array<double, 3> s = state(c[0], c[1], c[2]);
+    change.push_back(s[0]);
+    flips.push_back(static_cast<int>(s[1]));
+    longest.push_back(static_cast<int>(s[2]));
   }
+  watch_.restore(watched_pressure_, change, flips, longest);
+  int mine = watch_.longest_run(), all = 0;
+  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, comm_);
+  stats_.oscillation_flips = all;
+}
+
+void PoreCoupling::watch_oscillation(double dt_couple) {
+  take_watched_cells();
   watched_pressure_.clear();
   grid_->visit(FluidField::Pressure, [&](int, int, int, double v) { watched_pressure_.push_back(v); });
   const std::optional<OscillationAlarm> alarm = watch_.observe(watched_pressure_, watched_ambient_);

@@ -256,21 +256,36 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
 
   bool from_checkpoint = false;
   if (!restart.empty()) {
-    GridBlock b;
-    b.name = "pressure";
     const CellWindow own = coupling->grid().owned();
-    for (std::size_t d = 0; d < 3; ++d) {
-      b.dims[d] = g.cells[d];
-      b.lo[d] = own.lo[d];
-      b.n[d] = own.n[d];
-    }
+    const auto owned_block = [&](const char* name) {
+      GridBlock b;
+      b.name = name;
+      for (std::size_t d = 0; d < 3; ++d) {
+        b.dims[d] = g.cells[d];
+        b.lo[d] = own.lo[d];
+        b.n[d] = own.n[d];
+      }
+      return b;
+    };
+    const auto at = [&](int i, int j, int k) {
+      return own.index(i - own.lo[0], j - own.lo[1], k - own.lo[2]);
+    };
+    GridBlock b = owned_block("pressure");
     from_checkpoint = read_grid_block(sim.comm, restart, b);
     if (from_checkpoint)
-      coupling->grid().set(FluidField::Pressure, [&](int i, int j, int k) {
-        return b.values[own.index(i - own.lo[0], j - own.lo[1], k - own.lo[2])];
-      });
+      coupling->grid().set(FluidField::Pressure, [&](int i, int j, int k) { return b.values[at(i, j, k)]; });
     else
       log::warn("the checkpoint holds no pore pressure: starting from still water");
+    // The oscillation watch goes on counting where it was (absent before its first
+    // exchange, and in checkpoints older than the watch: it then starts afresh).
+    GridBlock change = owned_block("oscillation_last_change"), flips = owned_block("oscillation_flips"),
+              longest = owned_block("oscillation_longest_flips");
+    if (from_checkpoint && read_grid_block(sim.comm, restart, change) &&
+        read_grid_block(sim.comm, restart, flips) && read_grid_block(sim.comm, restart, longest))
+      coupling->restore_watch([&](int i, int j, int k) {
+        const std::size_t c = at(i, j, k);
+        return std::array<double, 3>{change.values[c], flips.values[c], longest.values[c]};
+      });
   }
   if (!from_checkpoint) {
     coupling->set_hydrostatic_pressure();

@@ -90,5 +90,37 @@ TEST(OscillationWatch, ANewCellCountStartsAfresh) {
   EXPECT_THROW(watch.observe(p, std::vector<double>(2, kAmbient)), Error);
 }
 
+TEST(OscillationWatch, ARestoredWatchGoesOnAsTheOneItWasTakenFrom) {
+  constexpr std::size_t cells = 8;
+  constexpr int restart = 12;
+  std::vector<double> p(cells), previous(cells), ambient(cells, kAmbient);
+  OscillationWatch whole, restored;
+  int whole_alarm = -1, restored_alarm = -1;
+  for (int k = 0; k < 60; ++k) {
+    for (std::size_t c = 0; c < cells; ++c)
+      p[c] = kAmbient + 100.0 * std::sin(0.7 * k + static_cast<double>(c));
+    p[5] = kAmbient + 1000.0 * std::pow(-1.3, k);
+    if (k == restart) {  // a checkpoint: the last pressures are the grid's, the rest the watch's
+      ASSERT_TRUE(whole.started());
+      restored.restore(previous, whole.last_change(), whole.flips(), whole.longest_by_cell());
+      EXPECT_EQ(restored.longest_run(), whole.longest_run());
+    }
+    if (whole.observe(p, ambient) && whole_alarm < 0) whole_alarm = k;
+    if (k >= restart && restored.observe(p, ambient) && restored_alarm < 0) restored_alarm = k;
+    previous = p;
+  }
+  ASSERT_GT(whole_alarm, restart + 1)
+      << "the alarm must come well after the restart for the test to mean anything";
+  EXPECT_LT(whole_alarm - restart, OscillationWatch::kFlipsNeeded)
+      << "a fresh watch would have caught it too";
+  EXPECT_EQ(restored_alarm, whole_alarm);
+  EXPECT_EQ(restored.longest_run(), whole.longest_run());
+  OscillationWatch fresh;
+  EXPECT_FALSE(fresh.started());
+  EXPECT_THROW(
+      fresh.restore(p, std::vector<double>(cells - 1), std::vector<int>(cells), std::vector<int>(cells)),
+      Error);
+}
+
 }  // namespace
 }  // namespace kerf

@@ -116,6 +116,12 @@ add_test(NAME coupling_oscillation_watch_stops_a_forced_run
 [ $code -eq 3 ] && grep -q 'pore pressure oscillates with growing amplitude in cell' '${CWORK}/oscillation.log'")
 set_tests_properties(coupling_oscillation_watch_stops_a_forced_run PROPERTIES LABELS "verification;mpi" PROCESSORS 2
   ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+# The watch's state is in the checkpoint: a restart goes on counting where it was.
+add_test(NAME coupling_oscillation_watch_continues_across_a_restart
+  COMMAND ${SUPPORT}/oscillation_restart_check.sh $<TARGET_FILE:kerf> ${COUPLED}/stability.yaml
+          ${CWORK}/oscillation_restart)
+set_tests_properties(coupling_oscillation_watch_continues_across_a_restart PROPERTIES LABELS "verification;mpi"
+  PROCESSORS 3 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
 # The limit followed through the run: a plate packs a loose lattice; warned past it only.
 add_test(NAME coupling_limit_followed_as_the_bed_packs
   COMMAND ${SUPPORT}/coupling_limit_followed_check.sh $<TARGET_FILE:kerf> ${COUPLED}/press.yaml

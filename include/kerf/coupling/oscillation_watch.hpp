@@ -37,11 +37,23 @@ class OscillationWatch {
   /// The most growing sign flips in a row any cell has shown so far.
   int longest_run() const { return longest_; }
 
+  /// Whether a first exchange has been observed (before it there is no state to keep).
+  bool started() const { return !last_pressure_.empty(); }
+  /// Per cell, in the observed order: the last change, the growing flips in a row now,
+  /// and the most in a row so far. With the last pressures (the grid's own, kept by a
+  /// checkpoint), this is the whole state.
+  std::span<const double> last_change() const { return last_change_; }
+  std::span<const int> flips() const { return flips_; }
+  std::span<const int> longest_by_cell() const { return longest_cell_; }
+  /// Continues a watch from a checkpoint's state, cells in the observed order.
+  void restore(std::span<const double> last_pressure, std::span<const double> last_change,
+               std::span<const int> flips, std::span<const int> longest_by_cell);
+
  private:
   int flips_needed_;
   double swing_share_;
   std::vector<double> last_pressure_, last_change_;
-  std::vector<int> flips_;
+  std::vector<int> flips_, longest_cell_;
   int longest_ = 0;
 };
 

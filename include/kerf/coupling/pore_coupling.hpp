@@ -110,6 +110,15 @@ class PoreCoupling {
   double skeleton_top(const Vec3& up) const;
   const CouplingStats& stats() const { return stats_; }
 
+  /// The oscillation watch's state, for a checkpoint: f(i, j, k, last change [Pa], growing
+  /// flips in a row, most in a row so far) per owned cell. Nothing before the first
+  /// exchange, when the watch has no state yet.
+  void visit_watch(const std::function<void(int, int, int, double, int, int)>& f) const;
+  bool watch_started() const { return watch_.started(); }
+  /// Continues the watch from a checkpoint: state(i, j, k) is the cell's {last change,
+  /// flips in a row, most in a row}; the last pressures are the grid's (restored first).
+  void restore_watch(const std::function<std::array<double, 3>(int, int, int)>& state);
+
  private:
   CellWindow particle_window(const ParticleStore& particles) const;
   /// Force per unit solid volume in every owned cell (ForceX..Z) from the pressure.
@@ -122,6 +131,8 @@ class PoreCoupling {
   /// Feeds the new pressure to the watch; throws GuardError on every rank when a cell on
   /// any rank oscillates with growing amplitude (collective).
   void watch_oscillation(double dt_couple);
+  /// The owned cells in visit order and their still-water scale, once.
+  void take_watched_cells();
 
   CouplingSpec spec_;
   MPI_Comm comm_;
