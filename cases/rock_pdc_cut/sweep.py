@@ -67,6 +67,14 @@ def run_list(size):
         for k, bed in ((5, "shallow"), (10, "shallow"), (20, "mid")):
             runs[f"d{k}R{s}"] = cut(k, bed, 0.008, v)
     runs["d10R_5MPa"] = {**runs["d10R"], "sets": dict(WET)}
+    # The water itself without the ambient pressure: the same Darcy water at 0 m (0.1 MPa).
+    runs["d10R_0m"] = {**runs["d10R"], "sets": {**WET, "fluid.water_depth": 0}}
+    # The three on seven more packings: one 8 mm cut's mean moves by 20-30% with its chips.
+    for packing_suffix in tuple(f"_seed{n}" for n in range(4, 11)):
+        dry = cut(10, "shallow" + packing_suffix, 0.008)
+        runs[f"d10R{packing_suffix}"] = dry
+        runs[f"d10R_0m{packing_suffix}"] = {**dry, "sets": {**WET, "fluid.water_depth": 0}}
+        runs[f"d10R_5MPa{packing_suffix}"] = {**dry, "sets": dict(WET)}
     # At 40 deg the face's top (30 mm up) leans 19 mm forward: it reached the end wall and
     # pinched a grain there (overlap 0.5 at 5.6 mm of cut); a 15 mm face clears it.
     runs["d10R_rake40"] = {**runs["d10R"], "rake": 40, "sets": {"tools[0].height": 0.015}}
