@@ -12,6 +12,7 @@
 #include "kerf/core/version.hpp"
 #include "kerf/io/checkpoint.hpp"
 #include "kerf/particles/integrator.hpp"
+#include "kerf/setup/fluid_setup.hpp"
 #include "tool_wear.hpp"
 
 namespace kerf {
@@ -237,39 +238,22 @@ void RunOutput::load_crack_log(std::int64_t up_to_step) {
   }
 }
 
-GridBlock RunOutput::owned_block(const std::string& name) const {
-  const PressureGrid& grid = sim_.fluid.coupling->grid();
-  const CellWindow own = grid.owned();
-  GridBlock b;
-  b.name = name;
-  for (std::size_t d = 0; d < 3; ++d) {
-    b.dims[d] = grid.spec().cells[d];
-    b.lo[d] = own.lo[d];
-    b.n[d] = own.n[d];
-  }
-  b.values.assign(own.size(), 0.0);
-  return b;
-}
-
 GridBlock RunOutput::cell_block(FluidField field, const std::string& name) const {
   const PressureGrid& grid = sim_.fluid.coupling->grid();
-  const CellWindow own = grid.owned();
-  GridBlock b = owned_block(name);
-  grid.visit(field, [&](int i, int j, int k, double v) {
-    b.values[own.index(i - own.lo[0], j - own.lo[1], k - own.lo[2])] = v;
-  });
+  GridBlock b = owned_grid_block(grid, name);
+  grid.visit(field, [&](int i, int j, int k, double v) { b.values[owned_offset(grid, i, j, k)] = v; });
   return b;
 }
 
 void RunOutput::append_watch_blocks(std::vector<GridBlock>& grids) const {
   const PoreCoupling& coupling = *sim_.fluid.coupling;
   if (!coupling.watch_started()) return;  // the same on every rank: exchanges are collective
-  const CellWindow own = coupling.grid().owned();
-  GridBlock change = owned_block("oscillation_last_change");
-  GridBlock flips = owned_block("oscillation_flips");
-  GridBlock longest = owned_block("oscillation_longest_flips");
+  const PressureGrid& grid = coupling.grid();
+  GridBlock change = owned_grid_block(grid, "oscillation_last_change");
+  GridBlock flips = owned_grid_block(grid, "oscillation_flips");
+  GridBlock longest = owned_grid_block(grid, "oscillation_longest_flips");
   coupling.visit_watch([&](int i, int j, int k, double dp, int in_a_row, int most) {
-    const std::size_t at = own.index(i - own.lo[0], j - own.lo[1], k - own.lo[2]);
+    const std::size_t at = owned_offset(grid, i, j, k);
     change.values[at] = dp;
     flips.values[at] = in_a_row;
     longest.values[at] = most;

@@ -45,8 +45,6 @@ class RunOutput {
   void write_fluid_vtk();
   std::vector<std::string> series_columns() const;
   /// This rank's cells of a pore-water field (darcy mode).
-  /// This rank's owned cells of the pore grid as a zeroed block named `name`.
-  GridBlock owned_block(const std::string& name) const;
   GridBlock cell_block(FluidField field, const std::string& name) const;
   /// The oscillation watch's state (three fields), once it has one.
   void append_watch_blocks(std::vector<GridBlock>& grids) const;

@@ -256,21 +256,9 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
 
   bool from_checkpoint = false;
   if (!restart.empty()) {
-    const CellWindow own = coupling->grid().owned();
-    const auto owned_block = [&](const char* name) {
-      GridBlock b;
-      b.name = name;
-      for (std::size_t d = 0; d < 3; ++d) {
-        b.dims[d] = g.cells[d];
-        b.lo[d] = own.lo[d];
-        b.n[d] = own.n[d];
-      }
-      return b;
-    };
-    const auto at = [&](int i, int j, int k) {
-      return own.index(i - own.lo[0], j - own.lo[1], k - own.lo[2]);
-    };
-    GridBlock b = owned_block("pressure");
+    const PressureGrid& grid = coupling->grid();
+    const auto at = [&](int i, int j, int k) { return owned_offset(grid, i, j, k); };
+    GridBlock b = owned_grid_block(grid, "pressure");
     from_checkpoint = read_grid_block(sim.comm, restart, b);
     if (from_checkpoint)
       coupling->grid().set(FluidField::Pressure, [&](int i, int j, int k) { return b.values[at(i, j, k)]; });
@@ -278,8 +266,9 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
       log::warn("the checkpoint holds no pore pressure: starting from still water");
     // The oscillation watch goes on counting where it was (absent before its first
     // exchange, and in checkpoints older than the watch: it then starts afresh).
-    GridBlock change = owned_block("oscillation_last_change"), flips = owned_block("oscillation_flips"),
-              longest = owned_block("oscillation_longest_flips");
+    GridBlock change = owned_grid_block(grid, "oscillation_last_change");
+    GridBlock flips = owned_grid_block(grid, "oscillation_flips");
+    GridBlock longest = owned_grid_block(grid, "oscillation_longest_flips");
     if (from_checkpoint && read_grid_block(sim.comm, restart, change) &&
         read_grid_block(sim.comm, restart, flips) && read_grid_block(sim.comm, restart, longest))
       coupling->restore_watch([&](int i, int j, int k) {
@@ -292,6 +281,24 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
     coupling->interpolate(sim.particles);  // buoyancy from the first step on
   }
   fl.coupling = std::move(coupling);
+}
+
+GridBlock owned_grid_block(const PressureGrid& grid, const std::string& name) {
+  const CellWindow own = grid.owned();
+  GridBlock b;
+  b.name = name;
+  for (std::size_t d = 0; d < 3; ++d) {
+    b.dims[d] = grid.spec().cells[d];
+    b.lo[d] = own.lo[d];
+    b.n[d] = own.n[d];
+  }
+  b.values.assign(own.size(), 0.0);
+  return b;
+}
+
+std::size_t owned_offset(const PressureGrid& grid, int i, int j, int k) {
+  const CellWindow own = grid.owned();
+  return own.index(i - own.lo[0], j - own.lo[1], k - own.lo[2]);
 }
 
 }  // namespace kerf

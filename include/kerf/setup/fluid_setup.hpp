@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "kerf/core/deck.hpp"
+#include "kerf/fluid/pressure_grid.hpp"
+#include "kerf/io/checkpoint.hpp"
 #include "kerf/setup/simulation.hpp"
 
 namespace kerf {
@@ -25,5 +27,10 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
 /// The tools of a run as the coupling sees them, at their current pose; with
 /// `interval` > 0 [s] also at their pose that long ago (the water they displaced since).
 std::vector<ToolShape> tool_shapes(const Simulation& sim, double interval = 0.0);
+
+/// This rank's owned cells of the pore grid as a checkpoint block named `name` (values 0),
+/// and the offset of cell (i, j, k) in its values.
+GridBlock owned_grid_block(const PressureGrid& grid, const std::string& name);
+std::size_t owned_offset(const PressureGrid& grid, int i, int j, int k);
 
 }  // namespace kerf
