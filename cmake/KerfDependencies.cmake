@@ -7,9 +7,9 @@ pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
 # another package can switch that (Yade, a benchmark peer, makes it OpenBLAS). Another
 # summation order changes a dot product in its last bit, and the DEM carries such a bit
 # into another trajectory: the demo's mean force moved by 4%. kerf links Debian's
-# reference BLAS and LAPACK by path (their folder goes first in the run path), so that a
-# result does not depend on what else the machine has installed. run.json names the BLAS
-# a run loaded.
+# reference BLAS and LAPACK by path (their folders join the executables' run path, which
+# the loader searches before the system's folders), so that a result does not depend on
+# what else the machine has installed. run.json names the BLAS a run loaded.
 add_library(kerf_petsc INTERFACE)
 target_link_libraries(kerf_petsc INTERFACE PkgConfig::PETSC)
 find_library(KERF_REFERENCE_BLAS NAMES libblas.so.3

@@ -1,6 +1,7 @@
 #include "run_output.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -241,26 +242,23 @@ void RunOutput::load_crack_log(std::int64_t up_to_step) {
 GridBlock RunOutput::cell_block(FluidField field, const std::string& name) const {
   const PressureGrid& grid = sim_.fluid.coupling->grid();
   GridBlock b = owned_grid_block(grid, name);
-  grid.visit(field, [&](int i, int j, int k, double v) { b.values[owned_offset(grid, i, j, k)] = v; });
+  grid.visit(field, [&](int i, int j, int k, double v) { b.values[b.offset(i, j, k)] = v; });
   return b;
 }
 
 void RunOutput::append_watch_blocks(std::vector<GridBlock>& grids) const {
   const PoreCoupling& coupling = *sim_.fluid.coupling;
   if (!coupling.watch_started()) return;  // the same on every rank: exchanges are collective
-  const PressureGrid& grid = coupling.grid();
-  GridBlock change = owned_grid_block(grid, "oscillation_last_change");
-  GridBlock flips = owned_grid_block(grid, "oscillation_flips");
-  GridBlock longest = owned_grid_block(grid, "oscillation_longest_flips");
-  coupling.visit_watch([&](int i, int j, int k, double dp, int in_a_row, int most) {
-    const std::size_t at = owned_offset(grid, i, j, k);
-    change.values[at] = dp;
-    flips.values[at] = in_a_row;
-    longest.values[at] = most;
+  std::array<GridBlock, 3> watch;
+  for (std::size_t f = 0; f < watch.size(); ++f)
+    watch[f] = owned_grid_block(coupling.grid(), kOscillationWatchFields[f]);
+  coupling.visit_watch([&](int i, int j, int k, double change, int in_a_row, int most) {
+    const std::size_t at = watch[0].offset(i, j, k);
+    watch[0].values[at] = change;
+    watch[1].values[at] = in_a_row;
+    watch[2].values[at] = most;
   });
-  grids.push_back(std::move(change));
-  grids.push_back(std::move(flips));
-  grids.push_back(std::move(longest));
+  for (GridBlock& b : watch) grids.push_back(std::move(b));
 }
 
 void RunOutput::write_vtk() {

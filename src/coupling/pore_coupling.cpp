@@ -502,8 +502,7 @@ void PoreCoupling::visit_watch(const std::function<void(int, int, int, double, i
 
 void PoreCoupling::restore_watch(const std::function<std::array<double, 3>(int, int, int)>& state) {
   take_watched_cells();
-  watched_pressure_.clear();
-  grid_->visit(FluidField::Pressure, [&](int, int, int, double v) { watched_pressure_.push_back(v); });
+  take_watched_pressures();
   std::vector<double> change;
   std::vector<int> flips, longest;
   for (const std::array<int, 3>& c : watched_cells_) {
@@ -518,10 +517,14 @@ void PoreCoupling::restore_watch(const std::function<std::array<double, 3>(int, 
   stats_.oscillation_flips = all;
 }
 
-void PoreCoupling::watch_oscillation(double dt_couple) {
-  take_watched_cells();
+void PoreCoupling::take_watched_pressures() {
   watched_pressure_.clear();
   grid_->visit(FluidField::Pressure, [&](int, int, int, double v) { watched_pressure_.push_back(v); });
+}
+
+void PoreCoupling::watch_oscillation(double dt_couple) {
+  take_watched_cells();
+  take_watched_pressures();
   const std::optional<OscillationAlarm> alarm = watch_.observe(watched_pressure_, watched_ambient_);
   // One reduction: the worst swing over its ambient (0 if none) and the longest run of flips.
   double local[2] = {alarm ? std::abs(alarm->change) / alarm->ambient : 0.0,

@@ -3,6 +3,7 @@
 #include <petscsys.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -257,23 +258,25 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
   bool from_checkpoint = false;
   if (!restart.empty()) {
     const PressureGrid& grid = coupling->grid();
-    const auto at = [&](int i, int j, int k) { return owned_offset(grid, i, j, k); };
     GridBlock b = owned_grid_block(grid, "pressure");
     from_checkpoint = read_grid_block(sim.comm, restart, b);
     if (from_checkpoint)
-      coupling->grid().set(FluidField::Pressure, [&](int i, int j, int k) { return b.values[at(i, j, k)]; });
+      coupling->grid().set(FluidField::Pressure,
+                           [&](int i, int j, int k) { return b.values[b.offset(i, j, k)]; });
     else
       log::warn("the checkpoint holds no pore pressure: starting from still water");
     // The oscillation watch goes on counting where it was (absent before its first
     // exchange, and in checkpoints older than the watch: it then starts afresh).
-    GridBlock change = owned_grid_block(grid, "oscillation_last_change");
-    GridBlock flips = owned_grid_block(grid, "oscillation_flips");
-    GridBlock longest = owned_grid_block(grid, "oscillation_longest_flips");
-    if (from_checkpoint && read_grid_block(sim.comm, restart, change) &&
-        read_grid_block(sim.comm, restart, flips) && read_grid_block(sim.comm, restart, longest))
+    std::array<GridBlock, 3> watch;
+    bool has_watch = from_checkpoint;
+    for (std::size_t field = 0; field < watch.size(); ++field) {
+      watch[field] = owned_grid_block(grid, kOscillationWatchFields[field]);
+      has_watch = has_watch && read_grid_block(sim.comm, restart, watch[field]);
+    }
+    if (has_watch)
       coupling->restore_watch([&](int i, int j, int k) {
-        const std::size_t c = at(i, j, k);
-        return std::array<double, 3>{change.values[c], flips.values[c], longest.values[c]};
+        const std::size_t c = b.offset(i, j, k);
+        return std::array<double, 3>{watch[0].values[c], watch[1].values[c], watch[2].values[c]};
       });
   }
   if (!from_checkpoint) {
@@ -294,11 +297,6 @@ GridBlock owned_grid_block(const PressureGrid& grid, const std::string& name) {
   }
   b.values.assign(own.size(), 0.0);
   return b;
-}
-
-std::size_t owned_offset(const PressureGrid& grid, int i, int j, int k) {
-  const CellWindow own = grid.owned();
-  return own.index(i - own.lo[0], j - own.lo[1], k - own.lo[2]);
 }
 
 }  // namespace kerf

@@ -133,6 +133,8 @@ class PoreCoupling {
   void watch_oscillation(double dt_couple);
   /// The owned cells in visit order and their still-water scale, once.
   void take_watched_cells();
+  /// The owned cells' pressures now, in the same order.
+  void take_watched_pressures();
 
   CouplingSpec spec_;
   MPI_Comm comm_;

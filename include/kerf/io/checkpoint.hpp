@@ -56,6 +56,10 @@ struct GridBlock {
   std::string name;
   std::array<std::int64_t, 3> dims{0, 0, 0}, lo{0, 0, 0}, n{0, 0, 0};
   std::vector<double> values;
+  /// Where cell (i, j, k) of the whole grid is in `values`.
+  std::size_t offset(std::int64_t i, std::int64_t j, std::int64_t k) const {
+    return static_cast<std::size_t>((i - lo[0]) + n[0] * ((j - lo[1]) + n[1] * (k - lo[2])));
+  }
 };
 
 /// Collective. Writes the owned particles of every rank, `pair_history` records whose

@@ -28,9 +28,12 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
 /// `interval` > 0 [s] also at their pose that long ago (the water they displaced since).
 std::vector<ToolShape> tool_shapes(const Simulation& sim, double interval = 0.0);
 
-/// This rank's owned cells of the pore grid as a checkpoint block named `name` (values 0),
-/// and the offset of cell (i, j, k) in its values.
+/// This rank's owned cells of the pore grid as a checkpoint block named `name` (values 0).
 GridBlock owned_grid_block(const PressureGrid& grid, const std::string& name);
-std::size_t owned_offset(const PressureGrid& grid, int i, int j, int k);
+
+/// The checkpoint's grid fields of the oscillation watch: each cell's last pressure
+/// change, its growing flips in a row and the most in a row so far.
+inline constexpr const char* kOscillationWatchFields[3] = {"oscillation_last_change", "oscillation_flips",
+                                                           "oscillation_longest_flips"};
 
 }  // namespace kerf
