@@ -186,7 +186,7 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
   // The tools' fractions and openness, from their shapes alone; the water they displace
   // is handed over below, once the grains' strain is known.
   const bool displaces = dt_couple > 0.0;
-  ToolCells tc = tool_cells(g, own, tools, displaces);
+  ToolCells tc = tool_cells(g, own, tools, displaces, &tool_cache_);
   const std::vector<double>& tool = tc.fraction;
   auto is_tool = [&](std::size_t a) { return !(tc.openness[a] > 0.0); };
   // The grains' porosity: the drag, the cell force and Kozeny-Carman see the packing as

@@ -3,32 +3,70 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 
 namespace kerf {
 
-double cell_tool_fraction(const DistanceFunction& distance, const Vec3& centre, const Vec3& spacing) {
+namespace {
+
+constexpr int kSub = 4;  // sub-cells a side
+
+/// The remembered sub-cell samples of one cell of one tool: reused while the tool has
+/// moved less than a sample's slack since it was measured (at `time`, plus `lag` for an
+/// earlier pose); `write`: measurements are remembered.
+struct SampleMemo {
+  ToolCellCache::Measured* samples = nullptr;
+  std::size_t* kept = nullptr;  ///< counts the samples reused
+  double time = 0.0, lag = 0.0, speed = 0.0;
+  bool write = false;
+};
+
+double sampled_fraction(const DistanceFunction& distance, const Vec3& centre, const Vec3& spacing,
+                        double d_centre, const SampleMemo& memo) {
   Vec3 normal;
-  const double d_centre = distance(centre, normal);
   // A sub-cell centre lies within 3/8 of the diagonal of the cell centre and its ramp
   // reaches at most 1/8 of it further (the distance is 1-Lipschitz): beyond half the
   // diagonal every ramp is saturated, so the shortcut is continuous with the sampling.
-  const double reach = 0.5 * spacing.norm();
+  const double reach = tool_fraction_reach(spacing);
   if (d_centre >= reach) return 0.0;
   if (d_centre <= -reach) return 1.0;
-  constexpr int kSub = 4;
   const Vec3 sub = spacing / kSub;
+  // A unit normal makes the ramp's width at most |sub|: a sample farther than half of it
+  // from the surface is wholly in or out, whatever the normal there.
+  const double half_sub = 0.5 * sub.norm();
   double inside = 0.0;
+  int s = 0;
   for (int c = 0; c < kSub; ++c)
     for (int b = 0; b < kSub; ++b)
-      for (int a = 0; a < kSub; ++a) {
+      for (int a = 0; a < kSub; ++a, ++s) {
+        ToolCellCache::Measured* kept = memo.samples ? memo.samples + s : nullptr;
+        if (kept && kept->slack > memo.speed * (std::abs(memo.time - kept->time) + memo.lag)) {
+          inside += kept->fraction;
+          ++*memo.kept;
+          continue;
+        }
         const Vec3 x = centre + Vec3((a + 0.5 - 0.5 * kSub) * sub[0], (b + 0.5 - 0.5 * kSub) * sub[1],
                                      (c + 0.5 - 0.5 * kSub) * sub[2]);
         const double d = distance(x, normal);
         double width = normal.cwiseAbs().dot(sub);   // the sub-cell's extent along the normal
         if (!(width > 0.0)) width = sub.maxCoeff();  // no normal on the surface itself
-        inside += std::clamp(0.5 - d / width, 0.0, 1.0);
+        const double part = std::clamp(0.5 - d / width, 0.0, 1.0);
+        inside += part;
+        if (kept && memo.write) *kept = {memo.time, std::abs(d) - half_sub, part};
       }
   return inside / (kSub * kSub * kSub);
+}
+
+}  // namespace
+
+double cell_tool_fraction(const DistanceFunction& distance, const Vec3& centre, const Vec3& spacing) {
+  Vec3 normal;
+  return cell_tool_fraction(distance, centre, spacing, distance(centre, normal));
+}
+
+double cell_tool_fraction(const DistanceFunction& distance, const Vec3& centre, const Vec3& spacing,
+                          double centre_distance) {
+  return sampled_fraction(distance, centre, spacing, centre_distance, SampleMemo{});
 }
 
 double cell_openness(double f) {
@@ -36,8 +74,54 @@ double cell_openness(double f) {
   return 1.0 - t * t * (3.0 - 2.0 * t);
 }
 
+namespace {
+
+/// The cache's entries for `tools` on `window`, emptied where they no longer apply.
+void prepare_cache(ToolCellCache& cache, const CellWindow& window, std::span<const ToolShape> tools) {
+  const bool same = cache.window == window && cache.cells.size() == tools.size();
+  cache.window = window;
+  cache.cells.resize(tools.size());
+  cache.samples.resize(tools.size());
+  cache.free_blocks.resize(tools.size());
+  cache.max_speed.resize(tools.size(), 0.0);
+  for (std::size_t t = 0; t < tools.size(); ++t) {
+    if (!same || cache.max_speed[t] != tools[t].max_speed) {
+      cache.cells[t].assign(window.size(), {});
+      cache.samples[t].clear();
+      cache.free_blocks[t].clear();
+    }
+    cache.max_speed[t] = tools[t].max_speed;
+  }
+}
+
+/// The sub-cell samples of a cell of tool t near its surface: a block on first use,
+/// a freed one if there is (emptied: its samples were another cell's).
+ToolCellCache::Measured* samples_of(ToolCellCache& cache, std::size_t t, ToolCellCache::Cell& cell) {
+  std::vector<ToolCellCache::Measured>& all = cache.samples[t];
+  std::vector<std::size_t>& free = cache.free_blocks[t];
+  if (cell.block == 0 && !free.empty()) {
+    cell.block = free.back();
+    free.pop_back();
+    std::fill_n(all.begin() + static_cast<std::ptrdiff_t>((cell.block - 1) * kToolCellSamples),
+                kToolCellSamples, ToolCellCache::Measured{});
+  } else if (cell.block == 0) {
+    all.resize(all.size() + kToolCellSamples);
+    cell.block = all.size() / kToolCellSamples;
+  }
+  return all.data() + (cell.block - 1) * kToolCellSamples;
+}
+
+/// A cell wholly in or out of the tool gives its samples' block back.
+void release_samples(ToolCellCache& cache, std::size_t t, ToolCellCache::Cell& cell) {
+  if (cell.block == 0) return;
+  cache.free_blocks[t].push_back(cell.block);
+  cell.block = 0;
+}
+
+}  // namespace
+
 ToolCells tool_cells(const FluidGridSpec& g, const CellWindow& own, std::span<const ToolShape> tools,
-                     bool displaces) {
+                     bool displaces, ToolCellCache* cache) {
   ToolCells out;
   out.fraction.assign(own.size(), 0.0);
   out.openness.assign(own.size(), 1.0);
@@ -56,6 +140,46 @@ ToolCells tool_cells(const FluidGridSpec& g, const CellWindow& own, std::span<co
   x.v.assign(ext.size(), Vec3::Zero());
   x.cell.assign(ext.size(), {0, 0, 0});
   x.exists.assign(ext.size(), 0);
+  if (cache) prepare_cache(*cache, ext, tools);
+  const double reach = tool_fraction_reach(g.spacing);
+  // The tool's fraction of a cell now and one interval earlier.
+  auto fractions = [&](std::size_t t, std::size_t e, const Vec3& centre) {
+    const ToolShape& tool = tools[t];
+    const bool earlier = displaces && tool.previous_distance;
+    ToolCellCache::Cell* kept = cache && tool.prescribed ? &cache->cells[t][e] : nullptr;
+    if (kept && kept->slack > tool.max_speed * (std::abs(tool.time - kept->time) + tool.interval)) {
+      ++cache->kept;
+      return std::pair{kept->fraction, kept->fraction};
+    }
+    Vec3 normal;
+    const double d = tool.distance(centre, normal);
+    const double slack = std::abs(d) - reach;
+    SampleMemo memo;
+    if (kept) {
+      ++cache->measured;
+      if (!(slack < 0.0)) release_samples(*cache, t, *kept);
+      memo = {slack < 0.0 ? samples_of(*cache, t, *kept) : nullptr,
+              &cache->samples_kept,
+              tool.time,
+              0.0,
+              tool.max_speed,
+              true};
+    }
+    const double now = sampled_fraction(tool.distance, centre, g.spacing, d, memo);
+    if (kept) {
+      kept->time = tool.time;
+      kept->slack = slack;
+      kept->fraction = now;
+    }
+    // Saturated now and farther from the surface than the tool moved over the interval:
+    // saturated alike at the earlier pose.
+    if (!earlier || (tool.prescribed && slack > tool.max_speed * tool.interval)) return std::pair{now, now};
+    Vec3 normal_before;
+    const double d_before = tool.previous_distance(centre, normal_before);
+    memo.lag = tool.interval;
+    memo.write = false;
+    return std::pair{now, sampled_fraction(tool.previous_distance, centre, g.spacing, d_before, memo)};
+  };
   auto wrap = [&](int i, std::size_t d, int& out_i) {
     const int n = g.cells[d];
     if (g.periodic[d]) {
@@ -74,16 +198,13 @@ ToolCells tool_cells(const FluidGridSpec& g, const CellWindow& own, std::span<co
         const Vec3 centre =
             g.lo + Vec3((i + 0.5) * g.spacing[0], (j + 0.5) * g.spacing[1], (k + 0.5) * g.spacing[2]);
         double now = 0.0, before = 0.0, most = 0.0;
-        for (const ToolShape& t : tools) {
-          const double f_now = cell_tool_fraction(t.distance, centre, g.spacing);
-          const double f_before = displaces && t.previous_distance
-                                      ? cell_tool_fraction(t.previous_distance, centre, g.spacing)
-                                      : f_now;
+        for (std::size_t t = 0; t < tools.size(); ++t) {
+          const auto [f_now, f_before] = fractions(t, e, centre);
           now += f_now;
           before += f_before;
           if (std::abs(f_now - f_before) > most) {
             most = std::abs(f_now - f_before);
-            x.v[e] = t.velocity_at(centre);
+            x.v[e] = tools[t].velocity_at(centre);
           }
         }
         x.exists[e] = 1;

@@ -63,6 +63,9 @@ std::vector<ToolShape> tool_shapes(const Simulation& sim, double interval) {
     t.omega = s->kinematics().omega();
     t.centre = s->reference_point();
     t.max_speed = s->max_speed();
+    t.time = s->time();  // its pose's: at a restart's set-up the surfaces may not have moved yet
+    t.interval = interval > 0.0 ? std::abs(t.time - (sim.time - interval)) : 0.0;
+    t.prescribed = !s->servo_held();
     s->triangulate(t.points, t.triangles);
     out.push_back(std::move(t));
   }

@@ -1,6 +1,7 @@
 // Tool fractions of grid cells and the water a moving tool displaces (tool_cells.hpp).
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -19,6 +20,17 @@ DistanceFunction box(const Vec3& lo, const Vec3& hi) {
     normal = Vec3::Zero();
     normal[axis] = 1.0;
     return out.norm() + std::min(q.maxCoeff(), 0.0);
+  };
+}
+
+// The box of box() turned by `angle` about the z axis through `axis_point`.
+DistanceFunction turned_box(const Vec3& lo, const Vec3& hi, const Vec3& axis_point, double angle) {
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(angle, Vec3::UnitZ()).toRotationMatrix();
+  return [r, axis_point, body = box(lo, hi)](const Vec3& x, Vec3& normal) {
+    Vec3 n;
+    const double d = body(axis_point + r.transpose() * (x - axis_point), n);
+    normal = r * n;
+    return d;
   };
 }
 
@@ -183,6 +195,82 @@ TEST(ToolCells, HandOverIsNetOfTheGrainsStrain) {
         for (int i = 0; i < w.n[0]; ++i)
           EXPECT_EQ(part.displaced[w.index(i, j, k)], halfway.displaced[whole.index(w.lo[0] + i, j, k)]);
   }
+}
+
+// A cache kept over 400 exchanges of a plate turning on an arm and a block hauled across
+// the grid gives the bits of measuring every cell afresh, while it skips most of them.
+TEST(ToolCells, CacheSkipsCellsAndKeepsTheBits) {
+  FluidGridSpec g;
+  g.cells = {14, 3, 12};
+  g.spacing = Vec3(0.004, 0.004, 0.004);
+  g.periodic = {false, true, false};
+  CellWindow own;
+  own.n = g.cells;
+  const Vec3 axis(0.028, 0.0, 0.024), plate_lo(0.028, -0.01, 0.004), plate_hi(0.03, 0.03, 0.02);
+  const double rate = 100.0, interval = 5e-5;  // 5 mrad an exchange
+  const Vec3 haul(2.0, 0.0, 0.0), block_lo(0.0, -0.01, 0.0), block_hi(0.006, 0.03, 0.01);
+  ToolCellCache cache;
+  std::vector<std::vector<char>> ever_near(2);
+  for (int e = 1; e <= 400; ++e) {
+    const double t = e * interval;
+    ToolShape plate;
+    plate.distance = turned_box(plate_lo, plate_hi, axis, rate * t);
+    plate.previous_distance = turned_box(plate_lo, plate_hi, axis, rate * (t - interval));
+    plate.rotating = true;
+    plate.omega = Vec3(0.0, 0.0, rate);
+    plate.centre = axis;
+    plate.max_speed = rate * (plate_hi - axis).norm();  // the corner farthest from the axis (0.021 m)
+    ToolShape block;
+    block.distance = box(block_lo + haul * t, block_hi + haul * t);
+    block.previous_distance = box(block_lo + haul * (t - interval), block_hi + haul * (t - interval));
+    block.velocity = haul;
+    block.max_speed = haul.norm();
+    for (ToolShape* s : {&plate, &block}) {
+      s->time = t;
+      s->interval = interval;
+    }
+    const ToolShape tools[] = {plate, block};
+    const ToolCells fresh = tool_cells(g, own, tools, true);
+    const ToolCells kept = tool_cells(g, own, tools, true, &cache);
+    ASSERT_EQ(kept.fraction, fresh.fraction) << "exchange " << e;
+    ASSERT_EQ(kept.openness, fresh.openness) << "exchange " << e;
+    ASSERT_EQ(kept.rings.df, fresh.rings.df) << "exchange " << e;
+    for (std::size_t c = 0; c < fresh.rings.v.size(); ++c) ASSERT_EQ(kept.rings.v[c], fresh.rings.v[c]) << c;
+    for (std::size_t k = 0; k < 2; ++k) {
+      ever_near[k].resize(cache.cells[k].size(), 0);
+      for (std::size_t c = 0; c < cache.cells[k].size(); ++c)
+        if (cache.cells[k][c].block != 0) ever_near[k][c] = 1;
+    }
+  }
+  // The plate turns 2 rad and the block moves 40 mm: both cross many cells, yet most are kept.
+  EXPECT_GT(cache.kept, 4 * cache.measured);
+  EXPECT_GT(cache.samples_kept, 0u);
+  // The samples' blocks follow the surface: fewer than the cells it ever came near.
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto near = static_cast<std::size_t>(std::count(ever_near[k].begin(), ever_near[k].end(), 1));
+    EXPECT_LT(cache.samples[k].size() / kToolCellSamples, near) << "tool " << k;
+  }
+}
+
+// A tool held by a servo moves as the engine integrates it, faster than any max_speed
+// may say: the cache measures it every time.
+TEST(ToolCells, CacheMeasuresAServoHeldToolEveryTime) {
+  FluidGridSpec g;
+  g.cells = {6, 2, 6};
+  g.spacing = Vec3(0.004, 0.004, 0.004);
+  CellWindow own;
+  own.n = g.cells;
+  ToolCellCache cache;
+  for (int e = 0; e < 3; ++e) {
+    ToolShape held;
+    // It jumps 6 mm between exchanges with max_speed 0.
+    held.distance = box(Vec3(0.002 + 0.006 * e, 0.0, 0.0), Vec3(0.006 + 0.006 * e, 0.008, 0.01));
+    held.prescribed = false;
+    held.time = e;
+    const ToolShape tools[] = {held};
+    EXPECT_EQ(tool_cells(g, own, tools, false, &cache).fraction, tool_cells(g, own, tools, false).fraction);
+  }
+  EXPECT_EQ(cache.kept, 0u);
 }
 
 }  // namespace

@@ -14,8 +14,10 @@
 // proportion to their openness and to the tool's velocity along each: the water of a
 // closing cell must not cross a thin plate. What is handed over is net of the grains'
 // own strain in the closing cell, whose source fades with its openness too. The tools'
-// part is recomputed from their shapes now and one interval earlier: no state, and the
-// same bits on any rank count.
+// part is recomputed from their shapes now and one interval earlier: the same bits on
+// any rank count. A cell far from a tool's surface is wholly in or out of it until the
+// tool has moved the cell's slack; a ToolCellCache remembers that, so such cells are not
+// measured again (the bits stay the same: they would give the same 0 or 1).
 #include <array>
 #include <functional>
 #include <span>
@@ -44,6 +46,11 @@ struct ToolShape {
   Vec3 centre = Vec3::Zero();  ///< a point on its axis now
   bool rotating = false;
   double max_speed = 0.0;  ///< fastest point of the tool [m/s]
+  /// Whether the tool moves as its kinematics say (not held by a servo): then no point of
+  /// it moves faster than max_speed.
+  bool prescribed = true;
+  double time = 0.0;      ///< the moment `distance` describes [s]
+  double interval = 0.0;  ///< how much earlier previous_distance's pose is [s]
   /// Velocity of the tool's material at x.
   Vec3 velocity_at(const Vec3& x) const {
     return rotating ? Vec3(velocity + omega.cross(x - centre)) : velocity;
@@ -54,6 +61,45 @@ struct ToolShape {
 
 /// Tool fraction in [0, 1] of the cell centred at `centre` with edge lengths `spacing`.
 double cell_tool_fraction(const DistanceFunction& distance, const Vec3& centre, const Vec3& spacing);
+/// The same, given the signed distance at the centre.
+double cell_tool_fraction(const DistanceFunction& distance, const Vec3& centre, const Vec3& spacing,
+                          double centre_distance);
+/// How far from a tool's surface a cell's centre must be for the cell to lie wholly on
+/// one side: half the cell's diagonal.
+inline double tool_fraction_reach(const Vec3& spacing) { return 0.5 * spacing.norm(); }
+
+/// Sub-cell samples per cell (4 a side).
+inline constexpr std::size_t kToolCellSamples = 64;
+
+/// What tool_cells keeps between exchanges to skip what a tool cannot have changed: per
+/// tool and cell, and per sub-cell sample of the cells near its surface, when it was last
+/// measured, by how much it was then farther from the surface than needed to lie wholly
+/// in or out (negative: not that far), and its fraction then (0 or 1 when the slack is
+/// not negative). A surface point moves at most max_speed |t - t0|, and the signed
+/// distance is 1-Lipschitz in the point (its normal a unit vector), so while that is
+/// below the slack the cell or sample keeps its fraction. The cache empties itself when
+/// the window or the tools change.
+struct ToolCellCache {
+  /// A cell's or a sample's last measurement.
+  struct Measured {
+    double time = 0.0;
+    double slack = -1.0;
+    double fraction = 0.0;
+  };
+  struct Cell : Measured {
+    std::size_t block = 0;  ///< its samples' block in `samples`, from 1 (0: none)
+  };
+  CellWindow window;
+  std::vector<double> max_speed;               ///< per tool, as the entries were measured
+  std::vector<std::vector<Cell>> cells;        ///< [tool][cell of window]
+  std::vector<std::vector<Measured>> samples;  ///< [tool][(block - 1) * kToolCellSamples + sample]
+  /// [tool]: blocks of cells that have since left the surface, for the next to come near
+  /// it (so the blocks follow the surface, not all the cells it ever swept).
+  std::vector<std::vector<std::size_t>> free_blocks;
+  std::size_t measured = 0;      ///< cells measured, all tools together (for tests)
+  std::size_t kept = 0;          ///< cells whose fraction the cache gave
+  std::size_t samples_kept = 0;  ///< samples whose part the cache gave
+};
 
 /// Tool fraction at which a cell is closed: impermeable, no source of its own.
 inline constexpr double kToolSeal = 0.1;
@@ -79,8 +125,10 @@ struct ToolCells {
 /// Fractions, openness and what the hand-over needs; `displaced` stays zero until
 /// hand_over() fills it. `displaces`: whether the tools' previous_distance gives a
 /// displacement.
+/// A `cache` (kept by the caller from one exchange to the next) skips the cells no tool
+/// can have reached since it last measured them; the result is the same to the bit.
 ToolCells tool_cells(const FluidGridSpec& grid, const CellWindow& own, std::span<const ToolShape> tools,
-                     bool displaces);
+                     bool displaces, ToolCellCache* cache = nullptr);
 /// The grains' own strain over the interval in cell (i, j, k) (global indices, within
 /// one ring of the owned cells): the volume fraction of water they draw in, q T.
 using GrainStrain = std::function<double(int i, int j, int k)>;

@@ -39,6 +39,8 @@ class Surface {
     if (!servo_held_) offset_ = kin_.offset(t);
     if (kin_.rotating()) pose_ = kin_.pose(t);
   }
+  /// The time of the pose it is at.
+  double time() const { return time_; }
   const Vec3& offset() const { return offset_; }
   /// The pose now (translation only: offset() alone).
   Pose pose() const;
