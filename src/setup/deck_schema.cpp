@@ -644,7 +644,7 @@ void declare_fluid(Section& root) {
       .min_(0)
       .doc_(
           "DEM steps between pressure solves; checked against the coupling stability limit; 0 = "
-          "that limit (from the densest cell at the start), at most 10");
+          "that limit (from the densest cell at the start; half of it in a bonded bed), at most 10");
   f.param("allow_unstable_coupling", Type::Bool)
       .default_("false")
       .doc_("run even if coupling_interval exceeds the stability limit (a warning is printed)");
