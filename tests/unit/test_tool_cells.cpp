@@ -43,6 +43,22 @@ DistanceFunction half_space(const Vec3& n, double c) {
   };
 }
 
+// A grid of 4 mm cells, periodic across (y) as the cases' slabs are, and the window of
+// all its cells.
+FluidGridSpec grid_of(int nx, int ny, int nz) {
+  FluidGridSpec g;
+  g.cells = {nx, ny, nz};
+  g.spacing = Vec3(0.004, 0.004, 0.004);
+  g.periodic = {false, true, false};
+  return g;
+}
+
+CellWindow whole_of(const FluidGridSpec& g) {
+  CellWindow w;
+  w.n = g.cells;
+  return w;
+}
+
 // Fraction of the cell behind the plane by 48^3 midpoints: the reference (to ~0.5%).
 double fine_fraction(const Vec3& n, double c, const Vec3& centre, const Vec3& h) {
   constexpr int m = 48;
@@ -89,12 +105,8 @@ TEST(ToolCells, ObliquePlaneWithinTwoPercentAndContinuous) {
 }
 
 TEST(ToolCells, DisplacedWaterIsConservedAndClosedCellsTakeNone) {
-  FluidGridSpec g;
-  g.cells = {6, 5, 7};
-  g.spacing = Vec3(0.004, 0.004, 0.004);
-  g.periodic = {false, true, false};
-  CellWindow own;
-  own.n = g.cells;
+  const FluidGridSpec g = grid_of(6, 5, 7);
+  const CellWindow own = whole_of(g);
   // A box 7 mm thick moved 0.3 mm along a skew direction over the interval.
   const Vec3 lo(0.005, -0.01, 0.009), hi(0.012, 0.03, 0.016), shift(0.0003, 0.0, 0.0001);
   ToolShape tool;
@@ -131,18 +143,14 @@ TEST(ToolCells, DisplacedWaterIsConservedAndClosedCellsTakeNone) {
 // also split in two windows as two ranks would hold it, the closing cells on one and
 // the cells they hand water to on the other.
 TEST(ToolCells, HandOverIsNetOfTheGrainsStrain) {
-  FluidGridSpec g;
-  g.cells = {8, 3, 6};
-  g.spacing = Vec3(0.004, 0.004, 0.004);
-  g.periodic = {false, true, false};
+  const FluidGridSpec g = grid_of(8, 3, 6);
   const Vec3 lo(0.0184, -0.01, 0.0045), hi(0.0199, 0.03, 0.0185), shift(0.0004, 0.0, 0.0);
   ToolShape plate;
   plate.distance = box(lo + shift, hi + shift);
   plate.previous_distance = box(lo, hi);
   plate.velocity = shift / 1e-3;
   const ToolShape tools[] = {plate};
-  CellWindow whole;
-  whole.n = g.cells;
+  const CellWindow whole = whole_of(g);
   ToolCells bare = tool_cells(g, whole, tools, true);
   hand_over(whole, bare, GrainStrain{});
   // The tool's displacement of each cell, by global index: grains moving with the tool
@@ -200,12 +208,8 @@ TEST(ToolCells, HandOverIsNetOfTheGrainsStrain) {
 // A cache kept over 400 exchanges of a plate turning on an arm and a block hauled across
 // the grid gives the bits of measuring every cell afresh, while it skips most of them.
 TEST(ToolCells, CacheSkipsCellsAndKeepsTheBits) {
-  FluidGridSpec g;
-  g.cells = {14, 3, 12};
-  g.spacing = Vec3(0.004, 0.004, 0.004);
-  g.periodic = {false, true, false};
-  CellWindow own;
-  own.n = g.cells;
+  const FluidGridSpec g = grid_of(14, 3, 12);
+  const CellWindow own = whole_of(g);
   const Vec3 axis(0.028, 0.0, 0.024), plate_lo(0.028, -0.01, 0.004), plate_hi(0.03, 0.03, 0.02);
   const double rate = 100.0, interval = 5e-5;  // 5 mrad an exchange
   const Vec3 haul(2.0, 0.0, 0.0), block_lo(0.0, -0.01, 0.0), block_hi(0.006, 0.03, 0.01);
@@ -255,11 +259,8 @@ TEST(ToolCells, CacheSkipsCellsAndKeepsTheBits) {
 // A tool held by a servo moves as the engine integrates it, faster than any max_speed
 // may say: the cache measures it every time.
 TEST(ToolCells, CacheMeasuresAServoHeldToolEveryTime) {
-  FluidGridSpec g;
-  g.cells = {6, 2, 6};
-  g.spacing = Vec3(0.004, 0.004, 0.004);
-  CellWindow own;
-  own.n = g.cells;
+  const FluidGridSpec g = grid_of(6, 2, 6);
+  const CellWindow own = whole_of(g);
   ToolCellCache cache;
   for (int e = 0; e < 3; ++e) {
     ToolShape held;
