@@ -563,7 +563,7 @@ void PoreCoupling::watch_oscillation(double dt_couple) {
       << " Pa), more than " << OscillationWatch::kSwingShare << " of the still water's " << cell[4]
       << " Pa there. An exchange every " << dt_couple
       << " s is unstable for this bed (the start-up estimate can lie above the true limit, on bonded "
-         "rock by 1.45-1.75 times: "
+         "rock by 1.4-1.75 times: "
          "doc/pore_water.md); a smaller fluid.coupling_interval keeps it stable";
   throw GuardError(msg.str());
 }

@@ -247,7 +247,7 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
   if (bonded && fl.interval > fl.advised_interval && fl.interval <= max_interval)
     log::warn("fluid.coupling_interval " + std::to_string(fl.interval) +
               " is above half the estimated limit (" + std::to_string(max_interval) +
-              " steps) in a bonded bed, where the true limit was measured at 0.57-0.69 of the estimate "
+              " steps) in a bonded bed, where the true limit was measured at 0.57-0.70 of the estimate "
               "(doc/pore_water.md): use fluid.coupling_interval <= " +
               std::to_string(fl.advised_interval) +
               " (the oscillation watch stops the run if its exchange goes unstable)");

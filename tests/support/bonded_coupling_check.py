@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """bonded_coupling_check.py KERF DECK OUT [--set KEY=VALUE ...]: in a bonded bed kerf
 advises half the coupling limit it estimates (on bonded rock the true limit was measured
-at 0.57-0.69 of it, doc/pore_water.md), takes that for fluid.coupling_interval 0 (at most
+at 0.57-0.70 of it, doc/pore_water.md), takes that for fluid.coupling_interval 0 (at most
 10 steps) and warns of an explicit interval between the two; without bonds it advises
 the limit itself. One step of each run: only the start-up is checked."""
 import json

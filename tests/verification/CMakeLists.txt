@@ -156,7 +156,7 @@ kerf_gtest(test_tool_wear SOURCES test_tool_wear.cpp DEPENDS kerf_engine LABEL v
 # The contact-step guard: dt sqrt(k_n / m*) at the deepest contacts against the analytic
 # value, and a Hertz contact pressed past guards.max_contact_step stops the run.
 kerf_gtest(test_contact_step_guard SOURCES test_contact_step_guard.cpp DEPENDS kerf_engine LABEL verification MPI_MAIN TIMEOUT 120)
-# In a bonded bed the estimate, whose only spring is the water, lies 1.45-1.75 times above
+# In a bonded bed the estimate, whose only spring is the water, lies 1.4-1.75 times above
 # the measured limit (doc/pore_water.md): kerf advises half of it, takes that for
 # coupling_interval 0 and warns of an explicit interval between the two.
 add_test(NAME coupling_interval_halved_in_a_bonded_bed

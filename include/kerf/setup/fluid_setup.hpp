@@ -17,7 +17,7 @@ namespace kerf {
 /// fluid.coupling_interval 0 takes the stability limit, but no more than this many steps.
 inline constexpr std::int64_t kCouplingIntervalFromLimitCap = 10;
 /// In a bonded bed the start-up estimate, whose only spring is the water, was measured
-/// 1.45-1.75 times the true limit (doc/pore_water.md, "Bonded rock: the limit measured"):
+/// 1.4-1.75 times the true limit (doc/pore_water.md, "Bonded rock: the limit measured"):
 /// the advised interval, and coupling_interval 0's choice, is this share of it.
 inline constexpr double kBondedCouplingShare = 0.5;
 
