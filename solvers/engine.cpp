@@ -518,17 +518,21 @@ void Engine::follow_coupling_limit() {
   FluidState& fl = sim_.fluid;
   const double n = fl.coupling->densest_porosity();
   if (!(n < fl.run_limit.mode.porosity)) return;  // the limit falls only as cells densify
-  fl.run_limit = coupling_limit(fl.coupling->mode_at(n), sim_.dt(), sim_.step);
-  if (fl.past_limit_step >= 0 || fl.interval <= fl.run_limit.max_interval || fl.forced_unstable) return;
+  fl.run_limit = coupling_limit(fl.coupling->mode_at(n), sim_.dt(), sim_.step, fl.limit_share);
+  if (fl.past_limit_step >= 0 || fl.interval <= fl.run_limit.advised || fl.forced_unstable) return;
   fl.past_limit_step = sim_.step;
-  // A warning, not a stop: the estimate is conservative (1.3-2x on the test lattice) and a
-  // cell packed under a tool may loosen again; a growing oscillation meets the guards.
+  // A warning, not a stop: the estimate is conservative on unbonded beds (1.3-2x on the
+  // test lattice), a bonded bed is held to half of it, and a cell packed under a tool may
+  // loosen again; a growing oscillation meets the watch and the guards.
   if (!sim_.comm.root()) return;  // the same values on every rank: said once
   log::warn("step " + std::to_string(sim_.step) + ": the densest cell has packed to porosity " +
             number_text(n, 4) + " (" + number_text(fl.start_limit.mode.porosity, 4) +
             " at the start), where the coupling stability limit is " +
-            std::to_string(fl.run_limit.max_interval) +
-            " steps, below fluid.coupling_interval = " + std::to_string(fl.interval) +
+            std::to_string(fl.run_limit.max_interval) + " steps" +
+            (fl.run_limit.advised < fl.run_limit.max_interval
+                 ? " and kerf advises " + std::to_string(fl.run_limit.advised) + " (in a bonded bed)"
+                 : std::string()) +
+            ", fewer than fluid.coupling_interval = " + std::to_string(fl.interval) +
             ": the pore-water exchange may grow an oscillation there (doc/pore_water.md); a smaller "
             "interval keeps the run inside it");
 }

@@ -231,7 +231,7 @@ nlohmann::json run_json(const Deck& deck, const Simulation& sim, const Engine& e
     fluid["coupling_interval"] = fl.interval;
     fluid["coupling_interval_limit"] = fl.start_limit.max_interval;
     fluid["coupling_interval_from_limit"] = fl.interval_from_limit;
-    fluid["coupling_interval_advised"] = fl.advised_interval;
+    fluid["coupling_interval_advised"] = fl.start_limit.advised;
     fluid["coupling_interval_limit_min"] = fl.run_limit.max_interval;
     fluid["coupling_limit_min_porosity"] = fl.run_limit.mode.porosity;
     fluid["coupling_limit_min_step"] = fl.run_limit.step;

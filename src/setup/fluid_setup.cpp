@@ -217,18 +217,15 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
   if (fl.mode != FluidMode::Darcy) return;
 
   // Coupling stability (coupling_limit.hpp): the densest cell's mode must not grow.
-  fl.start_limit = coupling_limit(coupling->densest_mode(), sim.dt(), sim.step);
+  const bool bonded = sim.bonds.model.enabled;
+  fl.limit_share = bonded ? kBondedCouplingShare : 1.0;
+  fl.start_limit = coupling_limit(coupling->densest_mode(), sim.dt(), sim.step, fl.limit_share);
   fl.run_limit = fl.start_limit;
   const CouplingMode& limit_mode = fl.start_limit.mode;
   const std::int64_t max_interval = fl.start_limit.max_interval;
   fl.undrained =
       coupling_undrained(limit_mode, static_cast<double>(std::max<std::int64_t>(max_interval, 1)) * sim.dt());
-  const bool bonded = sim.bonds.model.enabled;
-  fl.advised_interval =
-      bonded && max_interval > 1
-          ? std::max<std::int64_t>(
-                1, static_cast<std::int64_t>(kBondedCouplingShare * static_cast<double>(max_interval)))
-          : max_interval;
+  const std::int64_t advised = fl.start_limit.advised;
   if (fl.interval == 0) {
     // The cap keeps the held-force error of the default (doc/speed_accuracy.md: -3.8% at
     // 10 steps against every step) where the limit alone would allow more.
@@ -237,19 +234,19 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
                        "0 asks for the coupling stability limit, but at dt = " + fmt(sim.dt()) +
                            " s even 1 step is too long in the densest cell (porosity " +
                            fmt(limit_mode.porosity) + "): lower time.dt");
-    fl.interval = std::min<std::int64_t>(fl.advised_interval, kCouplingIntervalFromLimitCap);
+    fl.interval = std::min<std::int64_t>(advised, kCouplingIntervalFromLimitCap);
     fl.interval_from_limit = true;
     log::info("fluid.coupling_interval 0: " + std::to_string(fl.interval) +
               " steps, the stability limit of the densest cell (porosity " + fmt(limit_mode.porosity) + ")" +
               (bonded ? ", halved in a bonded bed," : "") + " at most " +
               std::to_string(kCouplingIntervalFromLimitCap));
   }
-  if (bonded && fl.interval > fl.advised_interval && fl.interval <= max_interval)
+  if (fl.interval > advised && fl.interval <= max_interval)
     log::warn("fluid.coupling_interval " + std::to_string(fl.interval) +
               " is above half the estimated limit (" + std::to_string(max_interval) +
               " steps) in a bonded bed, where the true limit was measured at 0.57-0.70 of the estimate "
               "(doc/pore_water.md): use fluid.coupling_interval <= " +
-              std::to_string(fl.advised_interval) +
+              std::to_string(advised) +
               " (the oscillation watch stops the run if its exchange goes unstable)");
   if (fl.interval > max_interval) {
     const std::string why =

@@ -159,6 +159,31 @@ TEST(CouplingLimit, UndrainedLimitIsTheSpringOfTheWater) {
   EXPECT_NEAR(t_max / t_spring, 1.0, 0.02);
 }
 
+// The advised interval: the limit itself, or the share asked of it (bonded beds), never
+// under one step while the limit allows one, never above the limit.
+TEST(CouplingLimit, AdvisedIntervalIsTheShareOfTheLimit) {
+  CouplingMode m;
+  m.h = 5e-3;
+  m.porosity = 0.4;
+  m.storage = 0.4 * 4.5e-10;
+  m.kappa = 1e-30;
+  for (const double dt : {1e-8, 1e-7, 1e-6, 2e-6, 3e-6, 1e-5}) {
+    const CouplingLimit whole = coupling_limit(m, dt, 7);
+    const CouplingLimit half = coupling_limit(m, dt, 7, 0.5);
+    EXPECT_EQ(whole.advised, whole.max_interval) << dt;
+    EXPECT_EQ(half.max_interval, whole.max_interval) << dt;
+    EXPECT_EQ(half.step, 7) << dt;
+    if (whole.max_interval >= 1) {
+      EXPECT_EQ(half.advised, std::max(1L, whole.max_interval / 2)) << dt;
+    } else {
+      EXPECT_EQ(half.advised, whole.max_interval) << dt;  // nothing to advise: even 1 step is too long
+    }
+  }
+  EXPECT_GT(coupling_limit(m, 1e-8, 0).max_interval, 100);  // the loop saw a limit to halve
+  EXPECT_EQ(coupling_limit(m, 3e-6, 0, 0.5).advised, 1);    // a limit of 1 step stays 1
+  EXPECT_LT(coupling_limit(m, 1e-5, 0).max_interval, 1);    // and one that allows no step
+}
+
 CouplingSpec column_spec(const std::array<int, 3>& cells, double h) {
   CouplingSpec spec;
   spec.grid.cells = cells;

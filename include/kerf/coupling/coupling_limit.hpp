@@ -80,15 +80,22 @@ inline long max_coupling_interval(const CouplingMode& m, double dt, long cap = 1
   return lo;
 }
 
-/// A coupling mode with its stability limit at dt, and the step it was taken at.
+/// A coupling mode with its stability limit at dt, the interval advised there, and the
+/// step it was taken at.
 struct CouplingLimit {
   CouplingMode mode;
   long max_interval = 0;  ///< max_coupling_interval(mode, dt)
+  long advised = 0;       ///< max_interval, or its `share` (at least 1 step) where that was asked
   long step = 0;
 };
 
-inline CouplingLimit coupling_limit(const CouplingMode& m, double dt, long step) {
-  return {m, max_coupling_interval(m, dt), step};
+/// `share` < 1 advises that part of the limit: where the mode's estimate is known to lie
+/// above the true limit (bonded beds, doc/pore_water.md "Bonded rock: the limit measured").
+inline CouplingLimit coupling_limit(const CouplingMode& m, double dt, long step, double share = 1.0) {
+  const long limit = max_coupling_interval(m, dt);
+  const long advised =
+      share < 1.0 && limit > 1 ? std::max(1L, static_cast<long>(share * static_cast<double>(limit))) : limit;
+  return {m, limit, advised, step};
 }
 
 /// Whether the pore water acts as a spring (undrained within a cell) over T.

@@ -65,8 +65,9 @@ struct FluidState {
   bool interval_from_limit = false;  ///< the deck asked for 0: the stability limit, capped
   CouplingLimit start_limit;         ///< the densest cell's mode and limit at the start
   bool undrained = false;            ///< that mode is limited by the water's compressibility
-  /// The interval kerf advises: the limit, or in a bonded bed its share kBondedCouplingShare.
-  std::int64_t advised_interval = 0;
+  /// The part of each stability limit kerf advises (CouplingLimit::advised): 1, or
+  /// kBondedCouplingShare in a bonded bed.
+  double limit_share = 1.0;
   // The limit followed through the run: a bed compacted by a tool or settling gets
   // denser cells than it started with (Engine::follow_coupling_limit).
   CouplingLimit run_limit;            ///< the densest cell of the run so far
