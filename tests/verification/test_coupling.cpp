@@ -143,16 +143,22 @@ TEST(CouplingLimit, DrainedLimitHasItsClosedForm) {
   EXPECT_GE(max_coupling_interval(m, dt, 1000), 1000);
 }
 
-// Undrained limit (impermeable, no drag): the water is a spring of modulus 1/S over the
-// shortest resolved wave, k = 1/h, acting on the solid mass rho' = rho_s (1 - n):
-// omega^2 = k^2 / (rho' S); a force held for T is stable while T < 2 h sqrt(rho' S).
-TEST(CouplingLimit, UndrainedLimitIsTheSpringOfTheWater) {
+// An impermeable bed of 5 mm cells without drag: only the water's spring holds the mode.
+CouplingMode undrained_mode() {
   CouplingMode m;
   m.h = 5e-3;
   m.porosity = 0.4;
   m.storage = 0.4 * 4.5e-10;
   m.kappa = 1e-30;
   m.exchange = 0.0;
+  return m;
+}
+
+// Undrained limit (impermeable, no drag): the water is a spring of modulus 1/S over the
+// shortest resolved wave, k = 1/h, acting on the solid mass rho' = rho_s (1 - n):
+// omega^2 = k^2 / (rho' S); a force held for T is stable while T < 2 h sqrt(rho' S).
+TEST(CouplingLimit, UndrainedLimitIsTheSpringOfTheWater) {
+  const CouplingMode m = undrained_mode();
   const double dt = 1e-8;
   const double t_spring = 2.0 * m.h * std::sqrt(m.rho_solid * (1.0 - m.porosity) * m.storage);
   const double t_max = static_cast<double>(max_coupling_interval(m, dt)) * dt;
@@ -162,11 +168,7 @@ TEST(CouplingLimit, UndrainedLimitIsTheSpringOfTheWater) {
 // The advised interval: the limit itself, or the share asked of it (bonded beds), never
 // under one step while the limit allows one, never above the limit.
 TEST(CouplingLimit, AdvisedIntervalIsTheShareOfTheLimit) {
-  CouplingMode m;
-  m.h = 5e-3;
-  m.porosity = 0.4;
-  m.storage = 0.4 * 4.5e-10;
-  m.kappa = 1e-30;
+  const CouplingMode m = undrained_mode();
   for (const double dt : {1e-8, 1e-7, 1e-6, 2e-6, 3e-6, 1e-5}) {
     const CouplingLimit whole = coupling_limit(m, dt, 7);
     const CouplingLimit half = coupling_limit(m, dt, 7, 0.5);
