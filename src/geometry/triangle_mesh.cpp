@@ -50,6 +50,7 @@ TriangleMesh::TriangleMesh(std::vector<Vec3> vertices, std::vector<std::array<in
     build_topology();
   }
   build_grid();
+  bvh_ = TriangleBvh(vertices_, triangles_);
 }
 
 void TriangleMesh::build_topology() {
@@ -347,48 +348,27 @@ void TriangleMesh::triangles_near(const Vec3& c, double reach, std::vector<std::
 }
 
 double TriangleMesh::signed_distance(const Vec3& c, Vec3& normal, Vec3& point) const {
-  // Rings of grid cells around the cell nearest c, until no unvisited cell can hold a
-  // nearer point: beyond ring k every point is (k - 1) cells from that cell, and (c
-  // projects onto the box) |c - x|^2 >= |c - box point|^2 + |box point - x|^2.
-  const Vec3 inside = c.cwiseMax(lo_).cwiseMin(hi_);
-  const double to_box2 = (c - inside).squaredNorm();
-  const auto home = cell_of(inside);
-  const double h = cell_.minCoeff();
-  const int rings = std::max({dims_[0], dims_[1], dims_[2]});
   double best2 = INFINITY;
   std::int32_t best_feature = -1;
+  std::uint32_t best_triangle = 0;
   Vec3 best_point = Vec3::Zero();
-  for (int ring = 0; ring <= rings; ++ring) {
-    const double gap = std::max(0, ring - 1) * h;
-    if (to_box2 + gap * gap > best2) break;
-    std::array<int, 3> lo{}, hi{};
-    for (std::size_t d = 0; d < 3; ++d) {
-      lo[d] = std::max(0, home[d] - ring);
-      hi[d] = std::min(dims_[d] - 1, home[d] + ring);
+  // Rounding of the boxes against the triangles' closest points, far below any length
+  // of the mesh: a triangle tied with the nearest is still visited.
+  const double tolerance = 1e-12 * ((hi_ - lo_).maxCoeff() + c.cwiseAbs().maxCoeff());
+  bvh_.search(c, tolerance, [&](std::uint32_t t) {
+    std::int32_t f = 0;
+    const Vec3 q = closest_on_triangle(c, t, f);
+    const double d2 = (c - q).squaredNorm();
+    // Ties go to the lower feature, then (a shared edge or vertex, its point rounded
+    // apart by each triangle) to the lower triangle: the answer is not the search order's.
+    if (d2 < best2 || (d2 == best2 && (f < best_feature || (f == best_feature && t < best_triangle)))) {
+      best2 = d2;
+      best_feature = f;
+      best_triangle = t;
+      best_point = q;
     }
-    for (int k = lo[2]; k <= hi[2]; ++k)
-      for (int j = lo[1]; j <= hi[1]; ++j)
-        for (int i = lo[0]; i <= hi[0]; ++i) {
-          const int cheb = std::max({std::abs(i - home[0]), std::abs(j - home[1]), std::abs(k - home[2])});
-          if (cheb != ring) continue;
-          const std::size_t cell =
-              (static_cast<std::size_t>(k) * dims_[1] + static_cast<std::size_t>(j)) * dims_[0] +
-              static_cast<std::size_t>(i);
-          for (std::uint32_t m = cell_start_[cell]; m < cell_start_[cell + 1]; ++m) {
-            const std::uint32_t t = cell_tri_[m];
-            const double lower = (c - tri_centre_[t]).norm() - tri_radius_[t];
-            if (lower > 0.0 && lower * lower > best2) continue;
-            std::int32_t f = 0;
-            const Vec3 q = closest_on_triangle(c, t, f);
-            const double d2 = (c - q).squaredNorm();
-            if (d2 < best2 || (d2 == best2 && f < best_feature)) {
-              best2 = d2;
-              best_feature = f;
-              best_point = q;
-            }
-          }
-        }
-  }
+    return best2;
+  });
   point = best_point;
   const Vec3 pn = pseudo_normal(best_feature);
   const Vec3 w = c - best_point;

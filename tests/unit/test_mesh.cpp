@@ -547,6 +547,46 @@ TEST(Stl, ClearErrors) {
 
 // --- generated tools -----------------------------------------------------------------------------
 
+// The tree search of signed_distance finds the nearest triangle of all: the distance is
+// the least over every triangle to the bit, and of tied triangles (points over shared
+// edges and vertices of a flat sheet, where 2-6 triangles are equally near) the sign
+// comes out as the plane's.
+TEST(MeshDistance, TheNearestOfAllTrianglesToTheBit) {
+  struct Case {
+    const char* what;
+    MeshData mesh;
+  };
+  const Case cases[] = {
+      {"cutter head", cutter_head_mesh(6, 0.5, 0.3, 0.15, 0.02, kPi / 4, 0.08, 0.03, 64)},
+      {"saw disc", saw_disc_mesh(0.3, 0.003, 24, 0.02, 0.01, 0.004, 96)},
+      {"flat sheet", test::flat_sheet(12, 0.06)},
+  };
+  std::mt19937 rng(11);
+  for (const Case& c : cases) {
+    const TriangleMesh mesh(c.mesh.vertices, c.mesh.triangles);
+    const Vec3 lo = mesh.lo() - 0.3 * (mesh.hi() - mesh.lo()), span = 1.6 * (mesh.hi() - mesh.lo());
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int k = 0; k < 3000; ++k) {
+      Vec3 x(lo.x() + u(rng) * span.x(), lo.y() + u(rng) * span.y(), lo.z() + u(rng) * span.z());
+      if (c.mesh.vertices.size() == 13 * 13 && k % 2 == 0) {
+        // Over a vertex or an edge of the sheet: ties between its triangles.
+        x.x() = std::round(x.x() / 0.005) * 0.005;
+        if (k % 4 == 0) x.y() = std::round(x.y() / 0.005) * 0.005;
+      }
+      double nearest = INFINITY;
+      for (std::size_t t = 0; t < mesh.n_triangles(); ++t)
+        nearest = std::min(nearest, mesh.triangle_distance(x, t));
+      Vec3 n, q;
+      const double d = mesh.signed_distance(x, n, q);
+      ASSERT_EQ(std::abs(d), nearest) << c.what << " at (" << x.transpose() << ")";
+      EXPECT_EQ((x - q).norm(), nearest) << c.what;
+      if (c.mesh.vertices.size() == 13 * 13 && x.z() != 0.0) {
+        EXPECT_EQ(d > 0.0, x.z() * mesh.face_normal(0).z() > 0.0) << c.what;
+      }
+    }
+  }
+}
+
 TEST(Generators, ClosedOutwardWithTheExpectedVolume) {
   struct Case {
     const char* what;

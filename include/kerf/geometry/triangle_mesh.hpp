@@ -1,9 +1,10 @@
 #pragma once
 // Tools as triangle meshes: the mesh with shared vertices and its topology (edges, the
 // triangles of each edge, the neighbours of each vertex), a uniform grid that finds the
-// triangles near a point, sphere-mesh contacts without double counting, and MeshTool,
-// the Surface a mesh becomes. Everything here works in the rest frame (the mesh as placed
-// at t = 0); the tool's pose maps particles into it and the answers back.
+// triangles near a point and a tree that finds the nearest one, sphere-mesh contacts
+// without double counting, and MeshTool, the Surface a mesh becomes. Everything here
+// works in the rest frame (the mesh as placed at t = 0); the tool's pose maps particles
+// into it and the answers back.
 //
 // Features. Every contact is with one feature of the mesh: a face (the inside of a
 // triangle), an edge (the inside of a segment shared by the triangles around it) or a
@@ -29,6 +30,7 @@
 #include <vector>
 
 #include "kerf/geometry/surface.hpp"
+#include "kerf/geometry/triangle_bvh.hpp"
 
 namespace kerf {
 
@@ -129,6 +131,7 @@ class TriangleMesh {
   Vec3 lo_ = Vec3::Zero(), hi_ = Vec3::Zero(), cell_ = Vec3::Ones();
   std::array<int, 3> dims_{1, 1, 1};
   std::vector<std::uint32_t> cell_start_, cell_tri_;
+  TriangleBvh bvh_;  ///< for signed_distance: the nearest triangle of the whole mesh
 };
 
 /// A rigid tool given as a triangle mesh (imported or generated), in world coordinates
