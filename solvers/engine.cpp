@@ -498,7 +498,7 @@ void Engine::exchange_pore_water() {
   Simulation& s = sim_;
   ScopedPhase ph(timers_, Phase::Fluid);
   const double interval = static_cast<double>(s.fluid.interval) * s.dt();
-  const std::vector<ToolShape> tools = tool_shapes(s, interval);
+  const std::vector<ToolShape> tools = tool_shapes(s, s.fluid.interval);
   try {
     s.fluid.coupling->exchange(s.particles, tools, interval);
   } catch (const GuardError& e) {

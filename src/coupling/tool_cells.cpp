@@ -151,6 +151,9 @@ ToolCells tool_cells(const FluidGridSpec& g, const CellWindow& own, std::span<co
       ++cache->kept;
       return std::pair{kept->fraction, kept->fraction};
     }
+    // The last exchange measured this cell at the pose that is this one's earlier pose.
+    const bool before_known = kept && kept->measured && kept->time == tool.previous_time;
+    const double known_before = before_known ? kept->fraction : 0.0;
     Vec3 normal;
     const double d = tool.distance(centre, normal);
     const double slack = std::abs(d) - reach;
@@ -170,10 +173,15 @@ ToolCells tool_cells(const FluidGridSpec& g, const CellWindow& own, std::span<co
       kept->time = tool.time;
       kept->slack = slack;
       kept->fraction = now;
+      kept->measured = true;
     }
     // Saturated now and farther from the surface than the tool moved over the interval:
     // saturated alike at the earlier pose.
     if (!earlier || (tool.prescribed && slack > tool.max_speed * tool.interval)) return std::pair{now, now};
+    if (before_known) {
+      ++cache->reused;
+      return std::pair{now, known_before};
+    }
     Vec3 normal_before;
     const double d_before = tool.previous_distance(centre, normal_before);
     memo.lag = tool.interval;

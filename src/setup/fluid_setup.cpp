@@ -43,8 +43,11 @@ void insert_petsc_options(const std::string& text, const char* source) {
 
 }  // namespace
 
-std::vector<ToolShape> tool_shapes(const Simulation& sim, double interval) {
+std::vector<ToolShape> tool_shapes(const Simulation& sim, std::int64_t interval_steps) {
   std::vector<ToolShape> out;
+  // The last exchange's time to the bit (the engine's clock is step x dt), so that the
+  // tools' cells measured then serve as this exchange's earlier pose.
+  const double before = static_cast<double>(sim.step - interval_steps) * sim.dt();
   for (const auto& s : sim.surfaces) {
     if (!s->is_tool()) continue;
     ToolShape t;
@@ -53,10 +56,10 @@ std::vector<ToolShape> tool_shapes(const Simulation& sim, double interval) {
       Vec3 p;
       return surf->signed_distance(x, n, p);
     };
-    if (interval > 0.0)
-      t.previous_distance = [surf, before = surf->pose_at(sim.time - interval)](const Vec3& x, Vec3& n) {
+    if (interval_steps > 0)
+      t.previous_distance = [surf, pose = surf->pose_at(before)](const Vec3& x, Vec3& n) {
         Vec3 p;
-        return surf->signed_distance_at(x, before, n, p);
+        return surf->signed_distance_at(x, pose, n, p);
       };
     t.velocity = s->kinematics().velocity;
     t.rotating = s->kinematics().rotating();
@@ -64,7 +67,8 @@ std::vector<ToolShape> tool_shapes(const Simulation& sim, double interval) {
     t.centre = s->reference_point();
     t.max_speed = s->max_speed();
     t.time = s->time();  // its pose's: at a restart's set-up the surfaces may not have moved yet
-    t.interval = interval > 0.0 ? std::abs(t.time - (sim.time - interval)) : 0.0;
+    t.previous_time = before;
+    t.interval = interval_steps > 0 ? std::abs(t.time - before) : 0.0;
     t.prescribed = !s->servo_held();
     s->triangulate(t.points, t.triangles);
     out.push_back(std::move(t));

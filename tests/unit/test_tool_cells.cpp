@@ -206,7 +206,8 @@ TEST(ToolCells, HandOverIsNetOfTheGrainsStrain) {
 }
 
 // A cache kept over 400 exchanges of a plate turning on an arm and a block hauled across
-// the grid gives the bits of measuring every cell afresh, while it skips most of them.
+// the grid gives the bits of measuring every cell afresh, while it skips most of them and
+// takes the earlier pose's fractions near the surface from the exchange before.
 TEST(ToolCells, CacheSkipsCellsAndKeepsTheBits) {
   const FluidGridSpec g = grid_of(14, 3, 12);
   const CellWindow own = whole_of(g);
@@ -216,22 +217,24 @@ TEST(ToolCells, CacheSkipsCellsAndKeepsTheBits) {
   ToolCellCache cache;
   std::vector<std::vector<char>> ever_near(2);
   for (int e = 1; e <= 400; ++e) {
-    const double t = e * interval;
+    // The earlier pose at the last exchange's time to the bit, as the engine's clock gives it.
+    const double t = e * interval, t_before = (e - 1) * interval;
     ToolShape plate;
     plate.distance = turned_box(plate_lo, plate_hi, axis, rate * t);
-    plate.previous_distance = turned_box(plate_lo, plate_hi, axis, rate * (t - interval));
+    plate.previous_distance = turned_box(plate_lo, plate_hi, axis, rate * t_before);
     plate.rotating = true;
     plate.omega = Vec3(0.0, 0.0, rate);
     plate.centre = axis;
     plate.max_speed = rate * (plate_hi - axis).norm();  // the corner farthest from the axis (0.021 m)
     ToolShape block;
     block.distance = box(block_lo + haul * t, block_hi + haul * t);
-    block.previous_distance = box(block_lo + haul * (t - interval), block_hi + haul * (t - interval));
+    block.previous_distance = box(block_lo + haul * t_before, block_hi + haul * t_before);
     block.velocity = haul;
     block.max_speed = haul.norm();
     for (ToolShape* s : {&plate, &block}) {
       s->time = t;
-      s->interval = interval;
+      s->previous_time = t_before;
+      s->interval = t - t_before;
     }
     const ToolShape tools[] = {plate, block};
     const ToolCells fresh = tool_cells(g, own, tools, true);
@@ -249,10 +252,42 @@ TEST(ToolCells, CacheSkipsCellsAndKeepsTheBits) {
   // The plate turns 2 rad and the block moves 40 mm: both cross many cells, yet most are kept.
   EXPECT_GT(cache.kept, 4 * cache.measured);
   EXPECT_GT(cache.samples_kept, 0u);
+  // Near the surface the earlier pose is the last exchange's: measured once, not twice.
+  EXPECT_GT(cache.reused, cache.measured / 4);
   // The samples' blocks follow the surface: fewer than the cells it ever came near.
   for (std::size_t k = 0; k < 2; ++k) {
     const auto near = static_cast<std::size_t>(std::count(ever_near[k].begin(), ever_near[k].end(), 1));
     EXPECT_LT(cache.samples[k].size() / kToolCellSamples, near) << "tool " << k;
+  }
+}
+
+// An earlier pose that is not the last exchange's (half an interval back) is measured,
+// not taken from the cache.
+TEST(ToolCells, CacheTakesTheEarlierPoseOnlyAtTheLastExchangesTime) {
+  const FluidGridSpec g = grid_of(10, 2, 8);
+  const CellWindow own = whole_of(g);
+  const Vec3 haul(2.0, 0.0, 0.0), lo(0.0, -0.01, 0.0), hi(0.006, 0.03, 0.01);
+  const double interval = 5e-5;
+  for (const double back : {interval, 0.5 * interval}) {
+    ToolCellCache cache;
+    for (int e = 1; e <= 60; ++e) {
+      const double t = e * interval, t_before = t - back;
+      ToolShape block;
+      block.distance = box(lo + haul * t, hi + haul * t);
+      block.previous_distance = box(lo + haul * t_before, hi + haul * t_before);
+      block.velocity = haul;
+      block.max_speed = haul.norm();
+      block.time = t;
+      block.previous_time = t_before;
+      block.interval = back;
+      const ToolShape tools[] = {block};
+      ASSERT_EQ(tool_cells(g, own, tools, true, &cache).rings.df, tool_cells(g, own, tools, true).rings.df)
+          << "exchange " << e << ", " << back << " s back";
+    }
+    if (back == interval)
+      EXPECT_GT(cache.reused, 0u);
+    else
+      EXPECT_EQ(cache.reused, 0u);
   }
 }
 

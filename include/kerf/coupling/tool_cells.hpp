@@ -17,7 +17,8 @@
 // part is recomputed from their shapes now and one interval earlier: the same bits on
 // any rank count. A cell far from a tool's surface is wholly in or out of it until the
 // tool has moved the cell's slack; a ToolCellCache remembers that, so such cells are not
-// measured again (the bits stay the same: they would give the same 0 or 1).
+// measured again (the bits stay the same: they would give the same 0 or 1), and it keeps
+// each cell's fraction now for the next exchange, whose earlier pose this one is.
 #include <array>
 #include <functional>
 #include <span>
@@ -49,8 +50,9 @@ struct ToolShape {
   /// Whether the tool moves as its kinematics say (not held by a servo): then no point of
   /// it moves faster than max_speed.
   bool prescribed = true;
-  double time = 0.0;      ///< the moment `distance` describes [s]
-  double interval = 0.0;  ///< how much earlier previous_distance's pose is [s]
+  double time = 0.0;           ///< the moment `distance` describes [s]
+  double previous_time = 0.0;  ///< the moment `previous_distance` describes [s]
+  double interval = 0.0;       ///< how much earlier previous_distance's pose is [s]
   /// Velocity of the tool's material at x.
   Vec3 velocity_at(const Vec3& x) const {
     return rotating ? Vec3(velocity + omega.cross(x - centre)) : velocity;
@@ -77,8 +79,10 @@ inline constexpr std::size_t kToolCellSamples = 64;
 /// in or out (negative: not that far), and its fraction then (0 or 1 when the slack is
 /// not negative). A surface point moves at most max_speed |t - t0|, and the signed
 /// distance is 1-Lipschitz in the point (its normal a unit vector), so while that is
-/// below the slack the cell or sample keeps its fraction. The cache empties itself when
-/// the window or the tools change.
+/// below the slack the cell or sample keeps its fraction. A tool's earlier pose is, from
+/// one exchange to the next, the pose the last exchange measured it at (previous_time
+/// equal to that exchange's time): a cell measured then gives that fraction as its
+/// earlier one. The cache empties itself when the window or the tools change.
 struct ToolCellCache {
   /// A cell's or a sample's last measurement.
   struct Measured {
@@ -88,6 +92,7 @@ struct ToolCellCache {
   };
   struct Cell : Measured {
     std::size_t block = 0;  ///< its samples' block in `samples`, from 1 (0: none)
+    bool measured = false;  ///< time and fraction are a measurement (not the defaults)
   };
   CellWindow window;
   std::vector<double> max_speed;               ///< per tool, as the entries were measured
@@ -99,6 +104,7 @@ struct ToolCellCache {
   std::size_t measured = 0;      ///< cells measured, all tools together (for tests)
   std::size_t kept = 0;          ///< cells whose fraction the cache gave
   std::size_t samples_kept = 0;  ///< samples whose part the cache gave
+  std::size_t reused = 0;        ///< earlier fractions that were the last exchange's now
 };
 
 /// Tool fraction at which a cell is closed: impermeable, no source of its own.

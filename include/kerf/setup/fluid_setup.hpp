@@ -29,8 +29,9 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
                      const std::filesystem::path& restart);
 
 /// The tools of a run as the coupling sees them, at their current pose; with
-/// `interval` > 0 [s] also at their pose that long ago (the water they displaced since).
-std::vector<ToolShape> tool_shapes(const Simulation& sim, double interval = 0.0);
+/// `interval_steps` > 0 also at their pose that many steps ago (the water they displaced
+/// since), at the time the engine's clock had then to the bit.
+std::vector<ToolShape> tool_shapes(const Simulation& sim, std::int64_t interval_steps = 0);
 
 /// This rank's owned cells of the pore grid as a checkpoint block named `name` (values 0).
 GridBlock owned_grid_block(const PressureGrid& grid, const std::string& name);
