@@ -311,8 +311,27 @@ void Engine::check_guards(double max_v2, bool nan_found, double overlap_ratio, d
           << ") is too long for that contact's stiffness at that overlap; lower time.dt_fraction, or find "
              "what presses the contact so hard";
     }
+    msg << surface_loads();
   }
   throw GuardError(msg.str());
+}
+
+std::string Engine::surface_loads() const {
+  // Collective, as the guard's decision is. A contact pressed this deep is most often the
+  // end of a force chain between a tool and a wall: the two bear the load together.
+  const std::vector<Vec3> forces = global_step_forces();
+  std::vector<std::size_t> order(forces.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return forces[a].norm() > forces[b].norm(); });
+  std::string text;
+  for (std::size_t n = 0; n < std::min<std::size_t>(3, order.size()); ++n) {
+    const double f = forces[order[n]].norm();
+    if (!(f > 0.0)) break;
+    text += (text.empty() ? "; the surfaces bearing the most force then: '" : ", '") +
+            sim_.surfaces[order[n]]->name() + "' " + number_text(f, 4) + " N";
+  }
+  return text;
 }
 
 void Engine::apply_due_maintenance() {

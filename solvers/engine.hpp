@@ -58,6 +58,9 @@ class Engine {
   SurfaceSums take_surface_sums();
   /// Per-surface force of the last step summed over ranks (collective).
   std::vector<Vec3> global_step_forces() const;
+  /// The (up to three) surfaces with the largest force of the last force evaluation, as
+  /// a guard's message ends (collective).
+  std::string surface_loads() const;
 
   /// Contact history of the current lists as records (for checkpoints).
   void collect_history(HistoryRecords& pairs, HistoryRecords& surfaces) const;

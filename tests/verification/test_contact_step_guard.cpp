@@ -1,6 +1,7 @@
 // The contact-step guard: dt sqrt(k_n / m*) at the deepest contacts, k_n the law's tangent
 // stiffness at their overlap, against the analytic value; a Hertz contact pressed until
-// it stiffens past guards.max_contact_step stops the run with a message naming it.
+// it stiffens past guards.max_contact_step stops the run with a message naming it; the
+// overlap guard's message names the surface bearing the load.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "kerf/core/error.hpp"
+#include "kerf/core/number_text.hpp"
 #include "scene.hpp"
 
 namespace kerf::test {
@@ -89,6 +91,25 @@ TEST(ContactStepGuard, StiffenedContactStopsTheRun) {
   // Stopped on the step where it passed the limit: the previous force evaluation's value.
   EXPECT_GT(scene.engine().surface_stats().step_omega, limit);
   EXPECT_GT(step, 0.9 * limit);
+}
+
+// The overlap guard's message ends with what bears the load: the floor, with the force
+// the contact pressed too deep carried at the evaluation that tripped it.
+TEST(ContactStepGuard, OverlapStopNamesTheSurfaceBearingTheLoad) {
+  Scene scene(deck(2e6, ", dt_fraction: 0.3"), {{Vec3(0, 0, kR), kR}});
+  std::string what;
+  try {
+    scene.run(100000);
+  } catch (const GuardError& e) {
+    what = e.what();
+  }
+  ASSERT_NE(what.find("overlap / radius reached"), std::string::npos) << what;
+  // The floor's force of the evaluation that tripped the guard (the sphere still falling in).
+  const double f = scene.engine().global_step_forces()[0].norm();
+  EXPECT_GT(f, 0.0);
+  EXPECT_NE(what.find("; the surfaces bearing the most force then: 'floor' " + number_text(f, 4) + " N"),
+            std::string::npos)
+      << what;
 }
 
 // The same press with the guard raised to its upper bound runs on past that step: it is
