@@ -146,8 +146,9 @@ ToolCells tool_cells(const FluidGridSpec& g, const CellWindow& own, std::span<co
   auto fractions = [&](std::size_t t, std::size_t e, const Vec3& centre) {
     const ToolShape& tool = tools[t];
     const bool earlier = displaces && tool.previous_distance;
+    const double interval = tool.interval();
     ToolCellCache::Cell* kept = cache && tool.prescribed ? &cache->cells[t][e] : nullptr;
-    if (kept && kept->slack > tool.max_speed * (std::abs(tool.time - kept->time) + tool.interval)) {
+    if (kept && kept->slack > tool.max_speed * (std::abs(tool.time - kept->time) + interval)) {
       ++cache->kept;
       return std::pair{kept->fraction, kept->fraction};
     }
@@ -177,14 +178,14 @@ ToolCells tool_cells(const FluidGridSpec& g, const CellWindow& own, std::span<co
     }
     // Saturated now and farther from the surface than the tool moved over the interval:
     // saturated alike at the earlier pose.
-    if (!earlier || (tool.prescribed && slack > tool.max_speed * tool.interval)) return std::pair{now, now};
+    if (!earlier || (tool.prescribed && slack > tool.max_speed * interval)) return std::pair{now, now};
     if (before_known) {
       ++cache->reused;
       return std::pair{now, known_before};
     }
     Vec3 normal_before;
     const double d_before = tool.previous_distance(centre, normal_before);
-    memo.lag = tool.interval;
+    memo.lag = interval;
     memo.write = false;
     return std::pair{now, sampled_fraction(tool.previous_distance, centre, g.spacing, d_before, memo)};
   };

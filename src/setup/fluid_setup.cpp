@@ -68,7 +68,6 @@ std::vector<ToolShape> tool_shapes(const Simulation& sim, std::int64_t interval_
     t.max_speed = s->max_speed();
     t.time = s->time();  // its pose's: at a restart's set-up the surfaces may not have moved yet
     t.previous_time = before;
-    t.interval = interval_steps > 0 ? std::abs(t.time - before) : 0.0;
     t.prescribed = !s->servo_held();
     s->triangulate(t.points, t.triangles);
     out.push_back(std::move(t));

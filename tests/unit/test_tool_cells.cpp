@@ -234,7 +234,6 @@ TEST(ToolCells, CacheSkipsCellsAndKeepsTheBits) {
     for (ToolShape* s : {&plate, &block}) {
       s->time = t;
       s->previous_time = t_before;
-      s->interval = t - t_before;
     }
     const ToolShape tools[] = {plate, block};
     const ToolCells fresh = tool_cells(g, own, tools, true);
@@ -279,7 +278,6 @@ TEST(ToolCells, CacheTakesTheEarlierPoseOnlyAtTheLastExchangesTime) {
       block.max_speed = haul.norm();
       block.time = t;
       block.previous_time = t_before;
-      block.interval = back;
       const ToolShape tools[] = {block};
       ASSERT_EQ(tool_cells(g, own, tools, true, &cache).rings.df, tool_cells(g, own, tools, true).rings.df)
           << "exchange " << e << ", " << back << " s back";

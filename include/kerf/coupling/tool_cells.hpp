@@ -20,6 +20,7 @@
 // measured again (the bits stay the same: they would give the same 0 or 1), and it keeps
 // each cell's fraction now for the next exchange, whose earlier pose this one is.
 #include <array>
+#include <cmath>
 #include <functional>
 #include <span>
 #include <vector>
@@ -52,7 +53,8 @@ struct ToolShape {
   bool prescribed = true;
   double time = 0.0;           ///< the moment `distance` describes [s]
   double previous_time = 0.0;  ///< the moment `previous_distance` describes [s]
-  double interval = 0.0;       ///< how much earlier previous_distance's pose is [s]
+  /// How much earlier previous_distance's pose is [s] (0 without one).
+  double interval() const { return previous_distance ? std::abs(time - previous_time) : 0.0; }
   /// Velocity of the tool's material at x.
   Vec3 velocity_at(const Vec3& x) const {
     return rotating ? Vec3(velocity + omega.cross(x - centre)) : velocity;
