@@ -46,6 +46,9 @@ constexpr FluidField kDeposited[] = {FluidField::SolidVolume, FluidField::SolidF
                                      FluidField::SolidFluxZ};
 
 // Trilinear weights of a point over the 8 surrounding cell centres of a window.
+/// The least free part a face weight divides by (a cell the tool all but fills).
+constexpr double kFreePartMin = 1e-3;
+
 struct Stencil {
   std::size_t index[8];
   double weight[8];
@@ -230,7 +233,21 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
   grid_->set(FluidField::VelocityX, velocity(0, jx, true));
   grid_->set(FluidField::VelocityY, velocity(1, jy, true));
   grid_->set(FluidField::VelocityZ, velocity(2, jz, true));
-  grid_->divergence(FluidField::VelocityX, FluidField::VelocityY, FluidField::VelocityZ, FluidField::Source);
+  std::optional<FluidField> face_weight;
+  if (spec_.solid_weighted_faces) {
+    // The grains' solid fraction of the part the tool leaves free (grains pushed along by
+    // a tool weigh as much as those ahead of it, so a bulldozed layer still strains
+    // nothing), faded out with the skeleton as w is (a cell whose few grains have no w
+    // takes no share of the face).
+    face_weight = FluidField::SkeletonWeight;
+    grid_->set(FluidField::SkeletonWeight, [&](int i, int j, int k) {
+      const std::size_t a = at(i, j, k);
+      const double skeleton = smoothstep((vs[a] / volume - 0.5 * s) / (0.5 * s));
+      return skeleton * vs[a] / (volume * std::max(1.0 - tool[a], kFreePartMin));
+    });
+  }
+  grid_->divergence(FluidField::VelocityX, FluidField::VelocityY, FluidField::VelocityZ, FluidField::Source,
+                    face_weight);
   if (!tools.empty() && displaces) {
     // A closing cell hands over its tool's displacement net of its grains' strain, which
     // for a cell on a neighbouring rank comes from that rank (the ring around the owned

@@ -466,10 +466,13 @@ void PressureGrid::compute_gradients() {
   });
 }
 
-void PressureGrid::divergence(FluidField fx, FluidField fy, FluidField fz, FluidField out) {
+void PressureGrid::divergence(FluidField fx, FluidField fy, FluidField fz, FluidField out,
+                              std::optional<FluidField> face_weight) {
   const Vec3& h = spec_.spacing;
   const LocalField wx(da_, vec(fx)), wy(da_, vec(fy)), wz(da_, vec(fz));
   const LocalField* w[3] = {&wx, &wy, &wz};
+  std::optional<LocalField> weight;
+  if (face_weight) weight.emplace(da_, vec(*face_weight));
   OwnedField o(da_, vec(out));
   for_owned(da_, [&](PetscInt i, PetscInt j, PetscInt k) {
     const PetscInt at[3] = {i, j, k};
@@ -487,7 +490,12 @@ void PressureGrid::divergence(FluidField fx, FluidField fy, FluidField fz, Fluid
         } else {
           PetscInt n[3] = {i, j, k};
           n[d] = nb;
-          face = 0.5 * (wc + (*w[d])(n[0], n[1], n[2]));
+          const double wn = (*w[d])(n[0], n[1], n[2]);
+          face = 0.5 * (wc + wn);
+          if (weight) {
+            const double a = (*weight)(i, j, k), b = (*weight)(n[0], n[1], n[2]);
+            if (a + b > 0.0) face = (a * wc + b * wn) / (a + b);
+          }
         }
         div += static_cast<double>(step) * face / h[d];
       }

@@ -659,6 +659,13 @@ void declare_fluid(Section& root) {
           "Darcy drag on a grain's own motion relative to the skeleton: Kozeny-Carman at the grain's own "
           "diameter (scaled grains feel the drag of their size), or the cell permeability "
           "(permeability_diameter's, before 2026-12-21)");
+  f.param("skeleton_faces", Type::Choice)
+      .choices_({"mean", "solid_weighted"})
+      .default_("mean")
+      .doc_(
+          "skeleton velocity on a cell face for the grains' strain rate: the mean of the two cells', or "
+          "their mean weighted by the grains' solid fraction (a dense layer moving into open water then "
+          "strains none of its own cells; doc/pore_water.md)");
   f.param("permeability", Type::Real)
       .unit_("m^2")
       .default_("0")

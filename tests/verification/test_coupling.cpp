@@ -1,5 +1,6 @@
 // The coupling module against exact results: the smoothing kernel, the drag closures,
-// the coupling stability map, a rigid translation (no pressure) and steady flow through
+// the coupling stability map, a rigid translation (no pressure), a slab rising through
+// open water (no pressure in it with solid-weighted faces) and steady flow through
 // a packed column (Darcy with Kozeny-Carman, Ergun). Runs on 1 and 2 ranks: particles
 // are dealt out over the ranks and the grid is decomposed by PETSc on its own.
 #include <gtest/gtest.h>
@@ -259,6 +260,54 @@ TEST(Coupling, RigidTranslationMakesNoPressure) {
         "rigid translation: max |p - p0| %.3g Pa against %.3g Pa for a 0.1%% compression, porosity change "
         "%.3f\n",
         max_excess, compression, porosity_change);
+}
+
+// A dense slab rising rigidly through open water, open above and below: its pores keep
+// their water, so no pressure should rise in it. With the plain mean of the two cells'
+// skeleton velocities on the faces, the slab's top cell takes half of the water the slab
+// displaces above it (a compression) and its bottom cell half of what flows in below it
+// (a suction). Weighted by the grains' solid fraction, that water is the open cells'.
+TEST(Coupling, SlabRisingThroughOpenWaterStrainsNoneOfItsCells) {
+  constexpr double d = 0.5e-3, U = 0.01, mu = 1.0e-3;
+  const double h = 3.0 * d, z_slab = 5 * h;
+  CouplingSpec spec = column_spec({2, 2, 16}, h);
+  spec.grid.periodic = {true, true, false};
+  spec.grid.faces[4] = {FluidFaceBC::Kind::Ambient, 0.0};
+  spec.grid.faces[5] = {FluidFaceBC::Kind::Ambient, 0.0};
+  spec.kernel_half_width = 2.0 * d;
+  spec.permeability.diameter = d;
+  spec.porosity_min = 0.1;
+  std::vector<Vec3> x;
+  for (int k = 0; k < 18; ++k)
+    for (int j = 0; j < 6; ++j)
+      for (int i = 0; i < 6; ++i) x.emplace_back((i + 0.5) * d, (j + 0.5) * d, z_slab + (k + 0.5) * d);
+  const double n_slab = 1.0 - std::numbers::pi / 6.0;
+  const double kappa = spec.permeability(n_slab);
+  const double scale = mu * U * h / kappa;  // the Darcy pressure of the slab's speed over a cell
+  auto slab_excess = [&](bool weighted) {
+    CouplingSpec s = spec;
+    s.solid_weighted_faces = weighted;
+    ParticleStore p = deal(x, 0.5 * d, Vec3(0.0, 0.0, U));
+    PoreCoupling coupling(MPI_COMM_WORLD, s);
+    coupling.set_hydrostatic_pressure();
+    coupling.exchange(p, {}, 1e-4);
+    std::vector<double> porosity;
+    coupling.grid().visit(FluidField::Porosity, [&](int, int, int, double n) { porosity.push_back(n); });
+    double worst = 0.0;
+    std::size_t c = 0;
+    coupling.grid().visit(FluidField::Pressure, [&](int, int, int, double v) {
+      if (porosity[c++] < 0.7) worst = std::max(worst, std::abs(v - 1.0e5));
+    });
+    return global_max(worst);
+  };
+  const double mean = slab_excess(false), weighted = slab_excess(true);
+  EXPECT_GT(mean, 0.1 * scale) << "the plain mean's dipole in the slab's surface cells";
+  EXPECT_LT(weighted, 0.01 * scale) << "a Darcy pressure of " << scale << " Pa over a cell";
+  if (rank() == 0)
+    std::printf(
+        "slab in open water: largest |p - p0| in it %.3g Pa (mean faces), %.3g Pa (solid-weighted); "
+        "mu U h / kappa %.3g Pa\n",
+        mean, weighted, scale);
 }
 
 struct ColumnResult {

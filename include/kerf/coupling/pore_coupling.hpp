@@ -56,6 +56,12 @@ struct CouplingSpec {
   /// drag of grains their size, while the flow through the skeleton keeps the scaled
   /// permeability), or from the cell permeability (false).
   bool grain_size_drag = true;
+  /// The skeleton velocity on a face between two cells, for the grains' strain rate: the
+  /// mean of the two cells' weighted by their grains' solid fraction of the free part
+  /// (true: a dense layer that moves into open water strains none of its own cells, the
+  /// water it displaces is the open cell's), or the plain mean (false), which gives half
+  /// of that water to the layer's surface cell.
+  bool solid_weighted_faces = false;
   double mean_grain_diameter = 2.0e-3;  ///< [m], for the stability estimate of grain_size_drag
   bool cavitation = true;
   double vapour_pressure = 2.34e3;     ///< [Pa absolute]

@@ -23,6 +23,7 @@
 
 #include <array>
 #include <functional>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -91,6 +92,7 @@ enum class FluidField {
   ForceX,
   ForceY,
   ForceZ,
+  SkeletonWeight,
   Count
 };
 
@@ -148,9 +150,12 @@ class PressureGrid {
   /// resistance 1 / kappa; boundary conditions included) and Darcy flux (FluxX..Z, the
   /// mean of the two face fluxes) from the current pressure and permeability (collective).
   void compute_gradients();
-  /// out = div(fx, fy, fz) by face values (mean of the two cells); a NoFlow face has no
-  /// normal component, an open face takes the cell's value; periodic axes wrap (collective).
-  void divergence(FluidField fx, FluidField fy, FluidField fz, FluidField out);
+  /// out = div(fx, fy, fz) by face values: the mean of the two cells', or with face_weight
+  /// their mean weighted by that field (the plain mean where both weights are zero); a
+  /// NoFlow face has no normal component, an open face takes the cell's value; periodic
+  /// axes wrap (collective).
+  void divergence(FluidField fx, FluidField fy, FluidField fz, FluidField out,
+                  std::optional<FluidField> face_weight = std::nullopt);
 
   /// Copies fields on the window's cells to this rank: out[f * w.size() + w.index(..)]
   /// (collective: every rank calls it, with its own window). A caller with several
