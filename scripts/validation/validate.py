@@ -15,7 +15,8 @@ size) its growth with the cut depth squared, the speed
 independence and head scaling of the cavitating force. The comparisons with the
 formulas' absolute values are reported with their verdicts; at CI size they are reported
 only (the small bed is far from the formulas' steady cut). --reuse takes the runs
-already in RUNS (their summary.json). --cases picks the cases' rows (default all): sand
+already in RUNS (their summary.json). --set KEY=VALUE (repeatable) passes a deck override
+to every sand run. --cases picks the cases' rows (default all): sand
 (cases/sand_blade; RUNS/sand_blade, at full size also RUNS/sand_blade_s11 and _s12, the
 other packings, and RUNS/sand_blade*_h10, the half-depth cuts), rock (cases/rock_pdc_cut/sweep.py,
 RUNS/rock_pdc_cut), clay (cases/clay_blade/cohesive.yaml, RUNS/clay_blade/cohesive; full
@@ -93,7 +94,8 @@ def sand_runs(a, size, variant=None):
     for seed in seeds:
         name = "sand_blade" + (f"_s{seed}" if seed else "")
         folder = os.path.join(a.runs, name + (variant["suffix"] if variant else ""))
-        sets = {**size["sets"], **({"particles.generate.seed": seed} if seed else {})}
+        sets = {**size["sets"], **({"particles.generate.seed": seed} if seed else {}),
+                **dict(kv.split("=", 1) for kv in a.set)}
         if variant:
             speeds, heads, z_cut = variant["speeds"], variant["heads"], variant.get("z_cut", size["z_cut"])
             sets.update(variant.get("sets", {}))
@@ -445,6 +447,8 @@ def main():
     ap.add_argument("--doc", default=None, help="write the page here (doc/validation.md)")
     ap.add_argument("--reuse", action="store_true")
     ap.add_argument("--cases", nargs="+", choices=CASES, default=CASES)
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a deck override for every sand run (e.g. fluid.skeleton_faces=solid_weighted)")
     a = ap.parse_args()
     size = SIZES[a.size]
     table = Table()
