@@ -45,10 +45,10 @@ constexpr std::size_t kNumInterpolated = std::size(kInterpolated);
 constexpr FluidField kDeposited[] = {FluidField::SolidVolume, FluidField::SolidFluxX, FluidField::SolidFluxY,
                                      FluidField::SolidFluxZ};
 
-// Trilinear weights of a point over the 8 surrounding cell centres of a window.
 /// The least free part a face weight divides by (a cell the tool all but fills).
 constexpr double kFreePartMin = 1e-3;
 
+// Trilinear weights of a point over the 8 surrounding cell centres of a window.
 struct Stencil {
   std::size_t index[8];
   double weight[8];
