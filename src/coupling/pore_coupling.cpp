@@ -218,6 +218,9 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
     return free_part(a) * (porosity(a) * spec_.compressibility + spec_.skeleton_compressibility);
   });
   const double s = spec_.skeleton_fraction;
+  // How much of a skeleton a cell's grains make: 0 below half the skeleton fraction (a
+  // suspended grain moves through still water), 1 from it on.
+  auto skeleton = [&](std::size_t a) { return smoothstep((vs[a] / volume - 0.5 * s) / (0.5 * s)); };
   // The skeleton velocity of the grains alone, scaled by the free part for the strain
   // rate: the grains, the tool and the water together fill the cell, so the water's
   // source is div((1 - f) w) - df/dt (the tool's part added below).
@@ -225,7 +228,7 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
     return [&, axis, scaled](int i, int j, int k) {
       const std::size_t a = at(i, j, k);
       if (!(vs[a] > 0.0)) return 0.0;
-      const double wa = flux[a] / vs[a] * smoothstep((vs[a] / volume - 0.5 * s) / (0.5 * s));
+      const double wa = flux[a] / vs[a] * skeleton(a);
       return scaled ? (1.0 - tool[a]) * wa : wa;
     };
   };
@@ -242,8 +245,7 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
     face_weight = FluidField::SkeletonWeight;
     grid_->set(FluidField::SkeletonWeight, [&](int i, int j, int k) {
       const std::size_t a = at(i, j, k);
-      const double skeleton = smoothstep((vs[a] / volume - 0.5 * s) / (0.5 * s));
-      return skeleton * vs[a] / (volume * std::max(1.0 - tool[a], kFreePartMin));
+      return skeleton(a) * vs[a] / (volume * std::max(1.0 - tool[a], kFreePartMin));
     });
   }
   grid_->divergence(FluidField::VelocityX, FluidField::VelocityY, FluidField::VelocityZ, FluidField::Source,
