@@ -86,6 +86,34 @@ std::string vec_text(const double* a) {
 // gives every block (scanning its empty bins), so an empty region does not pull work.
 constexpr std::int64_t kStartParticleWeight = 32;
 
+/// This rank's deepest contact, where it holds the run's deepest (`overlap_ratio`, the
+/// reduced value of the last force evaluation); value -1 elsewhere, for worst_of.
+Culprit deepest_contact(const ParticleStore& p, const PairForceStats& pairs,
+                        const SurfaceForceStats& surfaces, double mine_ratio, double overlap_ratio) {
+  Culprit c;
+  if (mine_ratio != overlap_ratio) return c;
+  c.value = overlap_ratio;
+  if (pairs.max_overlap_ratio >= surfaces.max_overlap_ratio) {
+    c.gid = pairs.worst_a;
+    c.other = pairs.worst_b;
+  } else {
+    c.gid = surfaces.worst_gid;
+    c.other = -2 - surfaces.worst_surface;
+  }
+  locate_pair(p, c);
+  return c;
+}
+
+/// "particle A (r, at x) and particle B (r)" or "... and surface 'name'".
+template <class Surfaces>
+std::string contact_text(const Culprit& c, const Surfaces& surfaces) {
+  const std::string partner =
+      c.other >= 0 ? "particle " + std::to_string(c.other) + " (r = " + number_text(c.other_radius, 4) + " m)"
+                   : "surface '" + surfaces[static_cast<std::size_t>(-2 - c.other)]->name() + "'";
+  return "particle " + std::to_string(c.gid) + " (r = " + number_text(c.radius, 4) + " m, at " +
+         vec_text(c.x) + ") and " + partner;
+}
+
 }  // namespace
 
 void Engine::start() {
@@ -222,10 +250,35 @@ double Engine::contact_step() const {
   return std::max(best[1], best[3]);
 }
 
+void Engine::warn_overlap(double overlap_ratio) {
+  Simulation& s = sim_;
+  const Culprit c = worst_of(
+      s.comm, deepest_contact(s.particles, pair_stats_, surface_stats_, last_overlap_ratio_, overlap_ratio));
+  std::ostringstream msg;
+  msg.precision(6);
+  msg << "step " << s.step + 1 << " (t = " << s.time << " s): overlap / radius reached " << c.value
+      << " (guards.warn_overlap = " << s.guards.warn_overlap << ") between " << contact_text(c, s.surfaces)
+      << ": the contact law is outside its small-strain range there; the run goes on up to "
+         "guards.max_overlap = "
+      << s.guards.max_overlap << surface_loads();
+  overlap_.warned_step = s.step + 1;
+  overlap_.warned_value = c.value;
+  overlap_.warning = msg.str();
+  if (s.comm.root()) log::warn(overlap_.warning);
+}
+
 void Engine::check_guards(double max_v2, bool nan_found, double overlap_ratio, double step_omega) {
   Simulation& s = sim_;
   const bool speed = max_v2 > s.guards.max_speed * s.guards.max_speed;
   const bool overlap = overlap_ratio > s.guards.max_overlap;
+  if (overlap_ratio > overlap_.peak) {
+    overlap_.peak = overlap_ratio;
+    overlap_.peak_step = s.step + 1;
+  }
+  // A contact pressed past the warning is a loss of accuracy, not of stability (the
+  // contact-step guard bounds that): said once, with the contact, and the run goes on.
+  if (!overlap && overlap_.warned_step < 0 && overlap_ratio > s.guards.warn_overlap)
+    warn_overlap(overlap_ratio);
   // step_omega bounds the deepest contacts' value from above; only past the limit is the
   // exact (gathered) value needed. Every rank holds the same step_omega, so all gather.
   if (step_omega > s.guards.max_contact_step) step_omega = contact_step();
@@ -255,17 +308,7 @@ void Engine::check_guards(double max_v2, bool nan_found, double overlap_ratio, d
       }
     }
   } else if (overlap) {
-    if (last_overlap_ratio_ == overlap_ratio) {
-      mine.value = overlap_ratio;
-      if (pair_stats_.max_overlap_ratio >= surface_stats_.max_overlap_ratio) {
-        mine.gid = pair_stats_.worst_a;
-        mine.other = pair_stats_.worst_b;
-      } else {
-        mine.gid = surface_stats_.worst_gid;
-        mine.other = -2 - surface_stats_.worst_surface;
-      }
-      locate_pair(p, mine);
-    }
+    mine = deepest_contact(p, pair_stats_, surface_stats_, last_overlap_ratio_, overlap_ratio);
   } else if (pair_stats_.step_omega == step_omega) {
     mine.value = step_omega;
     mine.gid = pair_stats_.worst_a;
@@ -292,21 +335,14 @@ void Engine::check_guards(double max_v2, bool nan_found, double overlap_ratio, d
         << " m/s, above guards.max_speed = " << s.guards.max_speed << " m/s (energy blow-up; dt is "
         << s.time_step.fraction << " of the " << s.time_step.reference_name << ")";
   } else {
-    auto partner = [&]() -> std::string {
-      if (c.other >= 0)
-        return "particle " + std::to_string(c.other) + " (r = " + number_text(c.other_radius, 4) + " m)";
-      return "surface '" + s.surfaces[static_cast<std::size_t>(-2 - c.other)]->name() + "'";
-    };
-    const std::string first = "particle " + std::to_string(c.gid) + " (r = " + number_text(c.radius, 4) +
-                              " m, at " + vec_text(c.x) + ")";
     if (overlap) {
       msg << "overlap / radius reached " << c.value << " (limit guards.max_overlap = " << s.guards.max_overlap
-          << ") between " << first << " and " << partner()
+          << ") between " << contact_text(c, s.surfaces)
           << ": the contact is too soft for the load, or a tool moves too fast into the bed";
     } else {
       msg << "dt sqrt(k_n / m*) reached " << c.value
           << " (limit guards.max_contact_step = " << s.guards.max_contact_step << ") at the contact of "
-          << first << " and " << partner() << ", pressed to overlap / radius " << c.overlap << ": dt ("
+          << contact_text(c, s.surfaces) << ", pressed to overlap / radius " << c.overlap << ": dt ("
           << s.time_step.fraction << " of the " << s.time_step.reference_name
           << ") is too long for that contact's stiffness at that overlap; lower time.dt_fraction, or find "
              "what presses the contact so hard";

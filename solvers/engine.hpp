@@ -3,6 +3,7 @@
 // surfaces meet (doc/architecture.md "Step loop"). `kerf run` and `kerf prepare` both
 // advance a Simulation with Engine::step().
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "kerf/contact/pair_forces.hpp"
@@ -62,6 +63,17 @@ class Engine {
   /// a guard's message ends (collective).
   std::string surface_loads() const;
 
+  /// The run's deepest contact (overlap / smaller radius, reduced over ranks, as the
+  /// guards see it) and the one warning past guards.warn_overlap (warned_step -1: none).
+  struct OverlapRecord {
+    double peak = 0.0;
+    std::int64_t peak_step = -1;
+    std::int64_t warned_step = -1;
+    double warned_value = 0.0;
+    std::string warning;
+  };
+  const OverlapRecord& overlap_record() const { return overlap_; }
+
   /// Contact history of the current lists as records (for checkpoints).
   void collect_history(HistoryRecords& pairs, HistoryRecords& surfaces) const;
 
@@ -82,6 +94,8 @@ class Engine {
   void apply_due_maintenance();
   void maybe_rebalance();
   void check_guards(double max_v2, bool nan_found, double overlap_ratio, double step_omega);
+  /// The first pass of guards.warn_overlap: names the contact on rank 0 (collective).
+  void warn_overlap(double overlap_ratio);
   void accumulate_surface_sums();
 
   Simulation& sim_;
@@ -95,6 +109,7 @@ class Engine {
   double compute_at_last_balance_ = 0.0;
   double last_overlap_ratio_ = 0.0;
   double last_step_omega_ = 0.0;  ///< dt sqrt(k_n / m*) at the deepest contacts
+  OverlapRecord overlap_;
   double drag_rate_ = 0.0;
 };
 

@@ -258,6 +258,14 @@ nlohmann::json run_json(const Deck& deck, const Simulation& sim, const Engine& e
               {"wall_seconds", wall},
               {"timed_seconds", timed},
               {"particle_steps_per_second", pss}};
+  // The overlap the guards saw: a contact law pressed outside its small-strain range.
+  const Engine::OverlapRecord& ov = engine.overlap_record();
+  j["run"]["max_overlap"] = {{"value", ov.peak},
+                             {"step", ov.peak_step},
+                             {"warn_limit", sim.guards.warn_overlap},
+                             {"stop_limit", sim.guards.max_overlap},
+                             {"warned_step", ov.warned_step},
+                             {"warning", ov.warning}};
   nlohmann::json phases;
   for (int k = 0; k < static_cast<int>(Phase::Count); ++k)
     phases[std::string(kPhaseNames[static_cast<std::size_t>(k)])] =

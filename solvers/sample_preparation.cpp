@@ -264,7 +264,8 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   }
   log::info("prepare: grown in " + std::to_string(stages) + " stages of " + std::to_string(steps_per_stage) +
             " steps; largest overlap / radius " + std::to_string(sim.comm.max(growth_peak)) +
-            " (guards.max_overlap " + std::to_string(sim.guards.max_overlap) + ")");
+            " (guards.warn_overlap " + std::to_string(sim.guards.warn_overlap) + ", max_overlap " +
+            std::to_string(sim.guards.max_overlap) + ")");
 
   // Settling: lid off. The column first compacts under amplified gravity (a fall of
   // the stretched height takes ~1/sqrt(factor) as long) with growth friction and drag,

@@ -308,7 +308,13 @@ void configure_simulation(const Deck& deck, const Comm& comm, Simulation& sim) {
   sim.output.progress_seconds = out.real("progress_seconds");
 
   const DeckView guards = root.sub("guards");
+  sim.guards.warn_overlap = guards.real("warn_overlap");
   sim.guards.max_overlap = guards.real("max_overlap");
+  if (sim.guards.warn_overlap > sim.guards.max_overlap)
+    throw InputError(
+        guards.key_path("warn_overlap"),
+        fmt(sim.guards.warn_overlap) + " is above guards.max_overlap = " + fmt(sim.guards.max_overlap) +
+            ": the warning comes at or before the stop (allowed: 0 < warn_overlap <= max_overlap)");
   sim.guards.initial_overlap = guards.real("initial_overlap");
   sim.guards.max_speed = guards.real("max_speed");
   sim.guards.max_contact_step = guards.real("max_contact_step");

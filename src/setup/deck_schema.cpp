@@ -549,12 +549,23 @@ void declare_output(Section& root) {
 
 void declare_guards(Section& root) {
   Section& g = root.record("guards", "Limits that stop a run with a diagnostic.");
-  g.param("max_overlap", Type::Real)
+  g.param("warn_overlap", Type::Real)
       .unit_("-")
       .default_("0.1")
       .positive()
       .max_(1.0)
-      .doc_("largest overlap / smaller radius of a contact during the run");
+      .doc_(
+          "overlap / smaller radius past which kerf warns once, naming the contact: the contact law is "
+          "then outside its small-strain range there (run.json records the first such step and the "
+          "run's largest overlap)");
+  g.param("max_overlap", Type::Real)
+      .unit_("-")
+      .default_("0.3")
+      .positive()
+      .max_(1.0)
+      .doc_(
+          "largest overlap / smaller radius of a contact during the run: past it the run stops (at least "
+          "guards.warn_overlap)");
   g.param("initial_overlap", Type::Real)
       .unit_("-")
       .default_("0.05")

@@ -112,6 +112,50 @@ TEST(ContactStepGuard, OverlapStopNamesTheSurfaceBearingTheLoad) {
       << what;
 }
 
+// A sphere resting on the floor under a gravity that presses it to about 0.15 of its
+// radius (Hertz: m g = 4/3 E* sqrt(R) delta^1.5, E* = E / (2 (1 - nu^2))): past
+// guards.warn_overlap (0.1), below guards.max_overlap (0.3). The run goes on; kerf warns
+// once, naming the contact and the surface bearing the load, and keeps the run's deepest.
+TEST(ContactStepGuard, OverlapPastTheWarningIsSaidOnceAndTheRunGoesOn) {
+  const double e_star = kE / (2.0 * (1.0 - kNu * kNu));
+  const double g = 4.0 / 3.0 * e_star * std::sqrt(kR) * std::pow(0.15 * kR, 1.5) / mass();
+  Scene scene(deck(g, ", local_damping: 0.7"), {{Vec3(0, 0, kR), kR}});
+  EXPECT_DOUBLE_EQ(scene.sim().guards.warn_overlap, 0.1);
+  EXPECT_DOUBLE_EQ(scene.sim().guards.max_overlap, 0.3);
+  ASSERT_NO_THROW(scene.run(20000));
+  const auto& rec = scene.engine().overlap_record();
+  ASSERT_GT(rec.warned_step, 0);
+  EXPECT_GT(rec.warned_value, 0.1);
+  EXPECT_LT(rec.warned_value, 0.3);
+  EXPECT_NE(rec.warning.find("guards.warn_overlap = 0.1"), std::string::npos) << rec.warning;
+  std::ostringstream named;
+  named.precision(4);
+  named << "particle 0 (r = " << kR << " m, at (";
+  EXPECT_NE(rec.warning.find(named.str()), std::string::npos) << rec.warning;
+  EXPECT_NE(rec.warning.find(")) and surface 'floor'"), std::string::npos) << rec.warning;
+  EXPECT_NE(rec.warning.find("the surfaces bearing the most force then: 'floor'"), std::string::npos)
+      << rec.warning;
+  // At rest the overlap is the static Hertz one; the peak is the first, damped overshoot.
+  const double rest = (kR - scene.sim().particles.x[0].z()) / kR;
+  EXPECT_NEAR(rest, 0.15, 0.005);
+  EXPECT_GE(rec.peak, rec.warned_value);
+  EXPECT_GE(rec.peak, rest);
+  EXPECT_LT(rec.peak, 0.3);
+  EXPECT_GE(rec.peak_step, rec.warned_step);
+}
+
+// A warning limit above the stop is refused before any compute, naming both keys.
+TEST(ContactStepGuard, WarningAboveTheStopIsRefused) {
+  try {
+    Scene scene(deck(9.81, ""), {{Vec3(0, 0, kR), kR}}, {"guards.warn_overlap=0.4"});
+    FAIL() << "warn_overlap 0.4 above max_overlap 0.3 was accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("guards.warn_overlap"), std::string::npos) << what;
+    EXPECT_NE(what.find("guards.max_overlap = 0.3"), std::string::npos) << what;
+  }
+}
+
 // The same press with the guard raised to its upper bound runs on past that step: it is
 // the guard, not something else, that stopped the run above.
 TEST(ContactStepGuard, RaisedLimitLetsThePressRunOn) {

@@ -31,7 +31,8 @@ struct OutputControl {
 };
 
 struct GuardLimits {
-  double max_overlap = 0.1;       ///< overlap / smaller radius
+  double warn_overlap = 0.1;      ///< overlap / smaller radius: warned once past it
+  double max_overlap = 0.3;       ///< overlap / smaller radius: the run stops past it
   double initial_overlap = 0.05;  ///< overlap / radius with surfaces at the start
   double max_speed = 0.0;         ///< m/s (resolved, > 0)
   double max_contact_step = 0.7;  ///< dt sqrt(k_n / m*) at the deepest contacts
