@@ -145,6 +145,42 @@ def layer_rows(table, runs, folder, size):
                   "reported (eps at the end of the cut, not in the shear zone)", False)
 
 
+def shear_zone_rows(table, packings, folders, size):
+    """The porosity of the shear zone (the wedge behind the shear plane, dilatancy.py) at the
+    end of the dry and the non-cavitating cuts of every packing, against the settled bed in
+    the same band of heights, and the c1 formula with that dilatancy: Miedema's eps is the
+    shear zone's, which the layer on the face (layer_rows) need not keep."""
+    h_i, w = size["h_i"], size["width"]
+    c1 = c1_terms(size)[0]
+    speeds = sorted({r["speed"] for r in packings[0].values()})
+    for v in speeds:
+        each = []
+        for runs, folder in zip(packings, folders):
+            real = max(r["head"] for r in runs.values() if water(r) == "darcy")
+            dry = next(k for k, r in runs.items() if r["speed"] == v and water(r) == "dry")
+            wet = next(k for k, r in runs.items() if r["speed"] == v and water(r) == "darcy" and r["head"] == real)
+            edge, _, _, period = dilatancy.blade_frame(os.path.join(folder, dry))
+            n_i = dilatancy.in_situ_band(os.path.join(folder, "bed.h5"), edge[2], period)
+            n_d, n_w = (dilatancy.shear_zone(os.path.join(folder, k)) for k in (dry, wet))
+            eps = (n_d - n_i) / (1.0 - n_d)
+            k_m = 0.5 * (kozeny_carman(n_i, size["perm_d"]) + kozeny_carman(n_d, size["perm_d"])) * \
+                miedema.RHO_W * miedema.G / MU_W
+            base, kind = pore_reference(runs, speeds)
+            each.append({"n_i": n_i, "dry": n_d, "wet": n_w, "eps": eps,
+                         "ref": miedema.non_cavitating(c1, v, eps, h_i, w, k_m), "got": runs[wet]["fx"] - base[v]["fx"]})
+        n = len(each)
+        mean = {key: sum(e[key] for e in each) / n for key in each[0]}
+        se = math.sqrt(sum((e["got"] - mean["got"]) ** 2 for e in each) / (n - 1) / n) if n > 1 else math.nan
+        beds = f" ({n} packings)" if n > 1 else ""
+        table.add("sand_blade", f"{v:g} m/s, end of the cut: porosity of the shear zone (4-16 mm ahead of the "
+                  f"cutting edge, 4-14 mm above it), dry / non-cavitating (in situ in that band {mean['n_i']:.3f}; "
+                  f"the dry shear zone's eps {mean['eps']:.3f}){beds}", f"{mean['dry']:.3f} / {mean['wet']:.3f}",
+                  f"n_max {N_MAX} (assumed above)", "-", "reported", False)
+        table.add("sand_blade", f"non-cavitating at {v:g} m/s: F_wet - F_{kind} vs c1 with the dry shear zone's eps "
+                  f"{mean['eps']:.3f}{beds}", f"{mean['got']:.3f}{pm(se)} N", f"{mean['ref']:.3f} N",
+                  f"{100 * (mean['got'] / mean['ref'] - 1):+.0f}%", "reported (eps of the dry cut's shear zone)", False)
+
+
 class Table:
     def __init__(self):
         self.rows, self.failed = [], []
@@ -461,6 +497,8 @@ def main():
             fast_rows(table, packings[0], sand_runs(a, size, size["fast"])[0])
         if a.size == "full":
             layer_rows(table, packings[0], os.path.join(a.runs, "sand_blade"), size)
+            shear_zone_rows(table, packings, [os.path.join(a.runs, "sand_blade")] +
+                            [os.path.join(a.runs, f"sand_blade_s{seed}") for seed in size["packings"]], size)
     if "rock" in a.cases:
         rock.rows(table, rock.runs(a, a.size, cut_runs.load), a.size == "ci")
     if "clay" in a.cases:
