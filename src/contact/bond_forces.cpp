@@ -148,6 +148,41 @@ template <int W>
   }
 }
 
+/// The bonds' dashpot (BondModel::damping) on lanes 0..n-1 that hold: -c_n v_n on the
+/// normal and -c_s v_t on the shear part of the relative velocity at the bond centre,
+/// c = 2 zeta sqrt(m* k Abar), and the torque of the shear part. It damps the stress waves
+/// a breaking bond sends through an undamped bonded bed. From the velocities alone, as a
+/// contact's damping, so a re-evaluation outside a step forms it too.
+template <int W>
+void add_bond_damping(const PairLanes<W>& g, BondLanes<W>& q, int n, double zeta) {
+  const BondBatch<W>& b = q.law;
+  for (int l = 0; l < n; ++l) {
+    if (!q.on[l]) continue;
+    const double nx = b.nx[l], ny = b.ny[l], nz = b.nz[l];
+    const double ci = q.ci[l], cj = q.cj[l];
+    const double sx = ci * g.wix[l] + cj * g.wjx[l], sy = ci * g.wiy[l] + cj * g.wjy[l],
+                 sz = ci * g.wiz[l] + cj * g.wjz[l];
+    const double vx = g.dvx[l] - (sy * nz - sz * ny), vy = g.dvy[l] - (sz * nx - sx * nz),
+                 vz = g.dvz[l] - (sx * ny - sy * nx);
+    const double vn = vx * nx + vy * ny + vz * nz;
+    const double m = g.mi[l] * g.mj[l] / (g.mi[l] + g.mj[l]);
+    const double area = std::numbers::pi * b.radius[l] * b.radius[l];
+    const double cn = 2.0 * zeta * std::sqrt(m * b.kn[l] * area),
+                 cs = 2.0 * zeta * std::sqrt(m * b.ks[l] * area);
+    const double fsx = -cs * (vx - vn * nx), fsy = -cs * (vy - vn * ny), fsz = -cs * (vz - vn * nz);
+    q.fx[l] += -cn * vn * nx + fsx;
+    q.fy[l] += -cn * vn * ny + fsy;
+    q.fz[l] += -cn * vn * nz + fsz;
+    const double qx = -(ny * fsz - nz * fsy), qy = -(nz * fsx - nx * fsz), qz = -(nx * fsy - ny * fsx);
+    q.tix[l] += ci * qx;
+    q.tiy[l] += ci * qy;
+    q.tiz[l] += ci * qz;
+    q.tjx[l] += cj * qx;
+    q.tjy[l] += cj * qy;
+    q.tjz[l] += cj * qz;
+  }
+}
+
 }  // namespace
 
 void step_bond_lanes(const PairLanes<kBondLanes>& g, BondLanes<kBondLanes>& q, int n, const ParticleStore& p,
@@ -189,6 +224,7 @@ void step_bond_lanes(const PairLanes<kBondLanes>& g, BondLanes<kBondLanes>& q, i
     }
   }
   bond_loads(q, n);
+  if (s.model->damping > 0.0) add_bond_damping(g, q, n, s.model->damping);
   for (int l = 0; l < n; ++l) {
     if (!q.on[l]) continue;
     double* h = list.bond(q.slot[l]);

@@ -74,6 +74,7 @@ void configure_bonds(const Deck& deck, Simulation& sim) {
   run.model.type = model == "contact" ? BondType::Contact : BondType::Parallel;
   run.model.gap_ratio = b.real("gap_ratio");
   run.model.seed = static_cast<std::uint64_t>(b.integer("seed"));
+  run.model.damping = b.real("damping");
   if (!(b.real("modulus") > 0.0))
     throw InputError(b.key_path("modulus"), "bonds.model " + model + " needs a bond modulus > 0 [Pa]");
   run.model.intact = read_properties(b, nullptr);

@@ -504,7 +504,9 @@ void finalize_particle_dependent(const Deck& deck, Simulation& sim) {
   if (kBondMaxDtFraction * t_bond < ts.max_fraction * ts.reference_time) {
     ts.reference_time = t_bond;
     ts.reference_name = "bond time sqrt(m / (kn Abar))";
-    ts.max_fraction = kBondMaxDtFraction;
+    // A dashpot of zeta shortens the stable step of an oscillator by sqrt(1 + zeta^2) - zeta.
+    const double zeta = sim.bonds.model.damping;
+    ts.max_fraction = kBondMaxDtFraction * (std::sqrt(1.0 + zeta * zeta) - zeta);
     default_fraction = kBondDefaultDtFraction;
     double r_min = INFINITY;
     for (std::size_t i = 0; i < p.n_owned(); ++i)

@@ -803,6 +803,16 @@ void declare_bonds(Section& root) {
       .doc_("kn / ks of the bonds (Poisson's ratio rises with it)");
   declare_bond_strengths(b, false);
   b.param("seed", Type::Int).default_("1").non_negative().doc_("random seed of the strength scatter");
+  b.param("damping", Type::Real)
+      .unit_("-")
+      .default_("0")
+      .non_negative()
+      .max_(1.0)
+      .doc_(
+          "zeta: a dashpot on each bond, the ratio of critical damping of the bond's normal and shear "
+          "stiffness against the pair's reduced mass (2 zeta sqrt(m* k Abar) on the relative velocity at "
+          "the bond); added to the bond's elastic loads, not stored with them nor seen by the strength "
+          "check; 0 = undamped bonds (doc/physics.md \"Bonds\")");
 
   Section& j = b.list("joints", "Joint sets: bonds that cross one of the set's planes get its properties.");
   j.param("name", Type::String).doc_("name (default joint<N>)");

@@ -109,6 +109,60 @@ TEST(Bonds, ShearBreaksInShearAtTauCTimesArea) {
   EXPECT_EQ(pair.events()[0].mode, BondFailure::Shear);
 }
 
+// bonds.damping: a dashpot 2 zeta sqrt(m* k Abar) on the normal and the shear part of the
+// relative velocity, added to the elastic load and not stored with it.
+TEST(Bonds, DampingIsADashpotOnTheRelativeVelocityNotStoredWithTheLoad) {
+  constexpr double kZeta = 0.2;
+  Pair pair(deck("parallel", ", damping: " + std::to_string(kZeta)));
+  const double dt = pair.scene.dt(), u = 1e-3;
+  const double m_eff = 0.5 * 2600 * 4.0 / 3.0 * kPi * kR * kR * kR;
+  const double cn = 2 * kZeta * std::sqrt(m_eff * kKn * kArea),
+               cs = 2 * kZeta * std::sqrt(m_eff * kKs * kArea);
+  pair.step(Vec3(-u, 0, 0), Vec3::Zero());  // opening at u: tension and the dashpot both pull back
+  const double fx = kKn * kArea * u * dt + cn * u;
+  EXPECT_NEAR(pair.p().f[0].x(), fx, 1e-9 * fx);
+  EXPECT_NEAR(pair.p().f[1].x(), -fx, 1e-9 * fx);
+  pair.step(Vec3::Zero(), Vec3::Zero());  // at rest: the elastic load alone
+  EXPECT_NEAR(pair.p().f[0].x(), kKn * kArea * u * dt, 1e-9 * kKn * kArea * u * dt);
+  pair.step(Vec3(0, u, 0), Vec3::Zero());  // sliding: the shear dashpot, and its torque on both
+  const double fy = kKs * kArea * u * dt + cs * u;
+  EXPECT_NEAR(pair.p().f[0].y(), -fy, 1e-6 * fy);
+  EXPECT_NEAR(pair.p().torque[0].z(), -kR * fy, 1e-6 * kR * fy);
+  EXPECT_NEAR(pair.p().torque[1].z(), -kR * fy, 1e-6 * kR * fy);
+}
+
+/// Successive peaks of the gap's oscillation of a free bonded pair set ringing along its
+/// axis (a gap of 4% of r_a + r_b keeps the spheres out of contact), as a damping ratio:
+/// delta = ln(peak_k / peak_k+1), zeta = delta / sqrt(4 pi^2 + delta^2).
+double ring_down_ratio(double zeta) {
+  const double gap = 0.04 * 2 * kR, v0 = 0.05;  // amplitude v0 / omega, 0.1 um: far inside the gap
+  Scene scene(deck("parallel", ", damping: " + std::to_string(zeta)),
+              {{Vec3(-kR - 0.5 * gap, 0, 0), kR, Vec3(-0.5 * v0, 0, 0), Vec3::Zero()},
+               {Vec3(kR + 0.5 * gap, 0, 0), kR, Vec3(0.5 * v0, 0, 0), Vec3::Zero()}});
+  EXPECT_EQ(scene.sim().bonds.initial, 1);
+  const auto& p = scene.sim().particles;
+  std::vector<double> peaks;
+  double before = 0.0, now = 0.0;
+  for (int k = 0; k < 2000 && peaks.size() < 4; ++k) {
+    scene.run(1);
+    const double next = (p.x[scene.index(1)] - p.x[scene.index(0)]).norm() - 2 * kR - gap;
+    if (k > 1 && now > before && now >= next) peaks.push_back(now);
+    before = now;
+    now = next;
+  }
+  EXPECT_EQ(peaks.size(), 4u);
+  const double delta = std::log(peaks.front() / peaks.back()) / static_cast<double>(peaks.size() - 1);
+  return delta / std::sqrt(4 * kPi * kPi + delta * delta);
+}
+
+// The free pair rings down at the damping ratio asked for, within 1% (116 steps a period;
+// measured 0.0501 and 0.2011), and an undamped bond does not ring down.
+TEST(Bonds, DampedPairRingsDownAtTheDampingRatio) {
+  EXPECT_NEAR(ring_down_ratio(0.0), 0.0, 1e-4);
+  EXPECT_NEAR(ring_down_ratio(0.05), 0.05, 0.01 * 0.05);
+  EXPECT_NEAR(ring_down_ratio(0.2), 0.2, 0.01 * 0.2);
+}
+
 TEST(Bonds, BendingMomentIsKnIbarThetaAndBreaksInTension) {
   Pair pair(deck());
   const double w = 1.0, dt = pair.scene.dt();  // rad/s about y

@@ -78,6 +78,9 @@ struct BondModel {
   BondProperties intact;
   std::vector<JointSet> joints;
   std::uint64_t seed = 1;
+  /// zeta: each bond's dashpot, 2 zeta sqrt(m* kn Abar) on the normal and 2 zeta
+  /// sqrt(m* ks Abar) on the shear part of the relative velocity at the bond (0: none).
+  double damping = 0.0;
   std::vector<BondSetConstants> constants;  ///< per set: 0 intact rock, k joint set k-1
 
   const BondProperties& properties(int set) const {
