@@ -107,6 +107,24 @@ add_test(NAME bonded_restart_from_np2_on_np3
           $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/bonded_cut.yaml)
 set_tests_properties(bonded_restart_from_np2_on_np3 PROPERTIES LABELS mpi FIXTURES_REQUIRED bonded_ranks
   PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+# The same with the bonds' dashpot (bonds.damping, formed from the velocities): 2 ranks and
+# 1 give the same bits, and a restart from 2 ranks on 3 continues bit-identically.
+set(BOND_DAMPING --set bonds.damping=0.1)
+add_test(NAME bonded_damped_np2
+  COMMAND ${SUPPORT}/run_compare.sh 2 ${WORK}/bonded_damped_np2 - $<TARGET_FILE:kerf> ${COMPARE}
+          ${DECKS}/bonded_cut.yaml ${BOND_DAMPING})
+set_tests_properties(bonded_damped_np2 PROPERTIES LABELS mpi FIXTURES_SETUP bonded_damped PROCESSORS 2
+  ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+add_test(NAME bonded_damped_np1
+  COMMAND ${SUPPORT}/run_compare.sh 1 ${WORK}/bonded_damped_np1 ${WORK}/bonded_damped_np2/checkpoint/ckpt_000000002000.h5
+          $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/bonded_cut.yaml ${BOND_DAMPING})
+set_tests_properties(bonded_damped_np1 PROPERTIES LABELS mpi FIXTURES_REQUIRED bonded_damped
+  ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+add_test(NAME bonded_damped_restart_from_np2_on_np3
+  COMMAND ${SUPPORT}/restart_check.sh 3 ${WORK}/bonded_damped_np2 ${WORK}/bonded_damped_restart_np3 1000
+          $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/bonded_cut.yaml ${BOND_DAMPING})
+set_tests_properties(bonded_damped_restart_from_np2_on_np3 PROPERTIES LABELS mpi FIXTURES_REQUIRED bonded_damped
+  PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
 
 # Clumps: the gas_cut scene with every sphere a tetrahedral clump (members binned and
 # migrated by their body's centre, across rank and periodic boundaries) is bit-identical
