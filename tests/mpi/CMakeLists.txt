@@ -107,6 +107,20 @@ add_test(NAME bonded_restart_from_np2_on_np3
           $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/bonded_cut.yaml)
 set_tests_properties(bonded_restart_from_np2_on_np3 PROPERTIES LABELS mpi FIXTURES_REQUIRED bonded_ranks
   PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+# The overlap warning (guards.warn_overlap, set low so that the gas cut passes it): the run
+# goes on, run.json names the warning once with both particles, and 2 ranks record the
+# same warning and deepest overlap as 1 (the culprit gathered across ranks).
+foreach(np 1 2)
+  add_test(NAME overlap_warning_np${np}
+    COMMAND ${SUPPORT}/run_compare.sh ${np} ${WORK}/overlap_warning_np${np} - $<TARGET_FILE:kerf> ${COMPARE}
+            ${DECKS}/gas_cut.yaml --set guards.warn_overlap=0.02)
+  set_tests_properties(overlap_warning_np${np} PROPERTIES LABELS mpi FIXTURES_SETUP overlap_warning
+    PROCESSORS ${np} ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+endforeach()
+add_test(NAME overlap_warning_said_once_and_ranks_identical
+  COMMAND ${KERF_PY} ${SUPPORT}/overlap_warning_check.py 0.02 ${WORK}/overlap_warning_np1 ${WORK}/overlap_warning_np2)
+set_tests_properties(overlap_warning_said_once_and_ranks_identical PROPERTIES LABELS mpi
+  FIXTURES_REQUIRED overlap_warning)
 # The same with the bonds' dashpot (bonds.damping, formed from the velocities): 2 ranks and
 # 1 give the same bits, and a restart from 2 ranks on 3 continues bit-identically.
 set(BOND_DAMPING --set bonds.damping=0.1)
