@@ -106,9 +106,12 @@ template <int W>
                  sz = ci * g.wiz[l] + cj * g.wjz[l];
     // v_rel = v_i - v_j - (ci w_i + cj w_j) x n; the half-step velocities times dt are the
     // displacement of the step.
-    b.dux[l] = (g.dvx[l] - (sy * nz - sz * ny)) * dt;
-    b.duy[l] = (g.dvy[l] - (sz * nx - sx * nz)) * dt;
-    b.duz[l] = (g.dvz[l] - (sx * ny - sy * nx)) * dt;
+    q.vrx[l] = g.dvx[l] - (sy * nz - sz * ny);
+    q.vry[l] = g.dvy[l] - (sz * nx - sx * nz);
+    q.vrz[l] = g.dvz[l] - (sx * ny - sy * nx);
+    b.dux[l] = q.vrx[l] * dt;
+    b.duy[l] = q.vry[l] * dt;
+    b.duz[l] = q.vrz[l] * dt;
     b.dtx[l] = (g.wix[l] - g.wjx[l]) * dt;
     b.dty[l] = (g.wiy[l] - g.wjy[l]) * dt;
     b.dtz[l] = (g.wiz[l] - g.wjz[l]) * dt;
@@ -149,10 +152,10 @@ template <int W>
 }
 
 /// The bonds' dashpot (BondModel::damping) on lanes 0..n-1 that hold: -c_n v_n on the
-/// normal and -c_s v_t on the shear part of the relative velocity at the bond centre,
-/// c = 2 zeta sqrt(m* k Abar), and the torque of the shear part. It damps the stress waves
-/// a breaking bond sends through an undamped bonded bed. From the velocities alone, as a
-/// contact's damping, so a re-evaluation outside a step forms it too.
+/// normal and -c_s v_t on the shear part of the relative velocity at the bond centre
+/// (bond_kinematics'), c = 2 zeta sqrt(m* k Abar), and the torque of the shear part. It
+/// damps the stress waves a breaking bond sends through an undamped bonded bed. From the
+/// velocities alone, as a contact's damping, so a re-evaluation outside a step forms it too.
 template <int W>
 void add_bond_damping(const PairLanes<W>& g, BondLanes<W>& q, int n, double zeta) {
   const BondBatch<W>& b = q.law;
@@ -160,10 +163,7 @@ void add_bond_damping(const PairLanes<W>& g, BondLanes<W>& q, int n, double zeta
     if (!q.on[l]) continue;
     const double nx = b.nx[l], ny = b.ny[l], nz = b.nz[l];
     const double ci = q.ci[l], cj = q.cj[l];
-    const double sx = ci * g.wix[l] + cj * g.wjx[l], sy = ci * g.wiy[l] + cj * g.wjy[l],
-                 sz = ci * g.wiz[l] + cj * g.wjz[l];
-    const double vx = g.dvx[l] - (sy * nz - sz * ny), vy = g.dvy[l] - (sz * nx - sx * nz),
-                 vz = g.dvz[l] - (sx * ny - sy * nx);
+    const double vx = q.vrx[l], vy = q.vry[l], vz = q.vrz[l];
     const double vn = vx * nx + vy * ny + vz * nz;
     const double m = g.mi[l] * g.mj[l] / (g.mi[l] + g.mj[l]);
     const double area = std::numbers::pi * b.radius[l] * b.radius[l];

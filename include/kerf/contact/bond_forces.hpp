@@ -78,6 +78,7 @@ template <int W>
 struct BondLanes {
   BondBatch<W> law;
   alignas(64) double lambda[W], modulus[W], shear_fraction[W], ci[W], cj[W], gap[W];
+  alignas(64) double vrx[W], vry[W], vrz[W];  ///< relative velocity at the bond centre (for its dashpot)
   // The force on i (-force on j) and the torques on i and on j.
   alignas(64) double fx[W], fy[W], fz[W], tix[W], tiy[W], tiz[W], tjx[W], tjy[W], tjz[W];
   std::uint32_t slot[W];
