@@ -152,9 +152,7 @@ def in_situ(bed, edge_z, period, x_range=(0.005, 0.035), below_surface=0.003):
     for c, top in zip(cols, x[:, 2] + r):
         tops[c] = max(tops.get(c, -1.0), top)
     surface = float(np.mean(list(tops.values())))
-    xs, y, z = lattice(*x_range), lattice(0.0, period), lattice(edge_z, surface - below_surface)
-    p = np.stack(np.meshgrid(xs, y, z, indexing="ij"), axis=-1).reshape(-1, 3)
-    return void_fraction(x, r, p, period), surface
+    return void_fraction(x, r, box_points(x_range, (edge_z, surface - below_surface), period), period), surface
 
 
 def main():

@@ -123,21 +123,17 @@ def layer_rows(table, runs, folder, size):
     c1 = c1_terms(size)[0]
     edge, _, _, period = dilatancy.blade_frame(os.path.join(folder, next(iter(runs))))
     n_i = dilatancy.in_situ(os.path.join(folder, "bed.h5"), edge[2], period)[0]
-    real = max(r["head"] for r in runs.values() if water(r) == "darcy")
     speeds = sorted({r["speed"] for r in runs.values()})
     base, kind = pore_reference(runs, speeds)
     for v in speeds:
-        dry = next(k for k, r in runs.items() if r["speed"] == v and water(r) == "dry")
-        wet = next(k for k, r in runs.items() if r["speed"] == v and water(r) == "darcy" and r["head"] == real)
+        dry, wet = dry_and_wet(runs, v)
         pd, pw = (dilatancy.run_porosity(os.path.join(folder, k)) for k in (dry, wet))
-        eps = (pd["layer"] - n_i) / (1.0 - pd["layer"])
+        eps, k_m = dilatancy_terms(n_i, pd["layer"], size["perm_d"])
         table.add("sand_blade", f"{v:g} m/s, end of the cut: porosity of the cut layer 4-12 mm off the blade face, "
                   f"dry / non-cavitating (in situ {n_i:.3f}; the dry layer's eps {eps:.3f})",
                   f"{pd['layer']:.3f} / {pw['layer']:.3f}", f"n_max {N_MAX} (assumed above)", "-", "reported", False)
         table.add("sand_blade", f"{v:g} m/s, end of the cut: porosity 0-4 mm off the blade face, dry / non-cavitating",
                   f"{pd['face']:.3f} / {pw['face']:.3f}", "-", "-", "reported (the layer lies on the blade)", False)
-        k_m = 0.5 * (kozeny_carman(n_i, size["perm_d"]) + kozeny_carman(pd["layer"], size["perm_d"])) * \
-            miedema.RHO_W * miedema.G / MU_W
         ref = miedema.non_cavitating(c1, v, eps, h_i, w, k_m)
         got = runs[wet]["fx"] - base[v]["fx"]
         table.add("sand_blade", f"non-cavitating at {v:g} m/s: F_wet - F_{kind} vs c1 with the dry layer's eps {eps:.3f}, "
@@ -156,15 +152,11 @@ def shear_zone_rows(table, packings, folders, size):
     for v in speeds:
         each = []
         for runs, folder in zip(packings, folders):
-            real = max(r["head"] for r in runs.values() if water(r) == "darcy")
-            dry = next(k for k, r in runs.items() if r["speed"] == v and water(r) == "dry")
-            wet = next(k for k, r in runs.items() if r["speed"] == v and water(r) == "darcy" and r["head"] == real)
+            dry, wet = dry_and_wet(runs, v)
             edge, _, _, period = dilatancy.blade_frame(os.path.join(folder, dry))
             n_i = dilatancy.in_situ_band(os.path.join(folder, "bed.h5"), edge[2], period)
             n_d, n_w = (dilatancy.shear_zone(os.path.join(folder, k)) for k in (dry, wet))
-            eps = (n_d - n_i) / (1.0 - n_d)
-            k_m = 0.5 * (kozeny_carman(n_i, size["perm_d"]) + kozeny_carman(n_d, size["perm_d"])) * \
-                miedema.RHO_W * miedema.G / MU_W
+            eps, k_m = dilatancy_terms(n_i, n_d, size["perm_d"])
             base, kind = pore_reference(runs, speeds)
             each.append({"n_i": n_i, "dry": n_d, "wet": n_w, "eps": eps,
                          "ref": miedema.non_cavitating(c1, v, eps, h_i, w, k_m), "got": runs[wet]["fx"] - base[v]["fx"]})
@@ -288,15 +280,28 @@ def log_slope(x1, f1, x2, f2, e1=math.nan, e2=math.nan):
     return math.log(f2 / f1) / ln, math.hypot(e1 / f1, e2 / f2) / ln
 
 
+def dilatancy_terms(n_i, n_max, perm_d):
+    """Miedema's dilatancy eps from the porosity in situ and dilated, and the mean
+    permeability k_m [m/s] of the two (Kozeny-Carman at the permeability diameter)."""
+    eps = (n_max - n_i) / (1.0 - n_max)
+    k_m = 0.5 * (kozeny_carman(n_i, perm_d) + kozeny_carman(n_max, perm_d)) * miedema.RHO_W * miedema.G / MU_W
+    return eps, k_m
+
+
 def c1_terms(size):
     """Miedema's c1 for the case's 60 deg blade at its h_b / h_i (the same at half depth:
     the blade is scaled alike), the assumed dilatancy eps and the mean permeability k_m
     [m/s] (References and assumptions)."""
     c1 = miedema.c1_alpha60(PHI, DELTA, size["blade"] * math.sin(math.radians(ALPHA)) / size["h_i"])
-    eps = (N_MAX - N_I) / (1.0 - N_MAX)
-    k_m = 0.5 * (kozeny_carman(N_I, size["perm_d"]) + kozeny_carman(N_MAX, size["perm_d"])) * \
-        miedema.RHO_W * miedema.G / MU_W
-    return c1, eps, k_m
+    return (c1, *dilatancy_terms(N_I, N_MAX, size["perm_d"]))
+
+
+def dry_and_wet(runs, v):
+    """The dry run and the non-cavitating (real-atmosphere) wet run at speed v."""
+    real = max(r["head"] for r in runs.values() if water(r) == "darcy")
+    dry = next(k for k, r in runs.items() if r["speed"] == v and water(r) == "dry")
+    wet = next(k for k, r in runs.items() if r["speed"] == v and water(r) == "darcy" and r["head"] == real)
+    return dry, wet
 
 
 def fast_rows(table, runs, fast):
