@@ -50,3 +50,12 @@ add_test(NAME lab_clay_interface_shear
           $<TARGET_FILE:kerf>)
 set_tests_properties(lab_clay_interface_shear PROPERTIES LABELS verification
   ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+
+# The blade adhesion calibrated at a blade face's stresses: its adhesion, its slip at the
+# plate, and the low-stress calibration's slip into the clay at those stresses.
+add_test(NAME lab_clay_adhesion_at_face_stress
+  COMMAND ${KERF_PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_adhesion.py
+          ${PROJECT_SOURCE_DIR}/cases/lab/targets/clay_chen_adhesion_face.yaml
+          ${CMAKE_BINARY_DIR}/tests/lab_runs/clay_adhesion_face $<TARGET_FILE:kerf>)
+set_tests_properties(lab_clay_adhesion_at_face_stress PROPERTIES LABELS verification
+  ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
