@@ -7,7 +7,18 @@ calibrated by the interface shear (cases/materials/clay_chen_adhesive.yaml) agai
 equilibrium with that adhesion A = a h_b w / sin(alpha), and against the equilibrium of a
 face that does not slip (the clay shears beside it: delta = phi, a = c). Which of the two
 the cut is near is told by the face slip: how fast the grains touching the blade slide
-up its face, against the grains a few diameters out, at the end of the cut."""
+up its face, against the grains a few diameters out, at the end of the cut.
+
+That adhesion (2.49 kPa) was calibrated at 2 and 5 kPa, below the mean normal stress the
+equilibrium puts on the face (about 10 kPa; a row says it), and at the face's stress its
+interface test shears in the clay beside the plate, not at the plate. A third cut takes
+an adhesion calibrated at the face's stresses, where the test slides at the plate
+(cases/materials/clay_chen_adhesive_face.yaml, 5-15 kPa): the c-phi-a equilibrium with
+that adhesion is the comparison the adhesion term is judged by.
+
+Each cut is made on three packings (the deck's bed, seed 11, and the PACKINGS' seeds), and
+the rows compare their mean (+- its standard error over the packings, which scatter by
+about 20%, more than a cut's own rows) with the reference."""
 import glob
 import math
 import os
@@ -25,11 +36,13 @@ ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 DECK = os.path.join(ROOT, "cases", "clay_blade", "cohesive.yaml")
 MATERIAL = os.path.join(ROOT, "cases", "materials", "clay_chen_cohesive.yaml")
 ADHESIVE = os.path.join(ROOT, "cases", "materials", "clay_chen_adhesive.yaml")
+ADHESIVE_FACE = os.path.join(ROOT, "cases", "materials", "clay_chen_adhesive_face.yaml")
 # What the run's deck does not hold: the edge's depth below the settled surface (case.yaml
 # puts it 5 mm down) and the bed's bulk density (porosity 0.40). The blade, the period and
 # the external friction are read from the deck each run carries (blade_geometry).
 H_I, RHO_B = 0.005, 2650 * 0.60
 TOL = 0.3  # VALIDATION.md case 18
+PACKINGS = [12, 13]  # seeds of the beds beside the deck's (seed 11)
 
 
 def lab_values(path=MATERIAL):
@@ -46,25 +59,33 @@ def lab_values(path=MATERIAL):
 def adhesion_values(path=ADHESIVE):
     """The adhesion [Pa] calibrate.py measured (first line) and the wall surface energy
     [J/m^2] that gives it."""
+    return calibrated_adhesion(path)[:2]
+
+
+def calibrated_adhesion(path):
+    """adhesion_values and the normal stresses [Pa] of the interface shear it was
+    calibrated at, from the material's first line."""
     with open(path) as f:
         first = f.readline()
         doc = yaml.safe_load(f)
     m = re.search(r"adhesion ([0-9.e+-]+) Pa", first)
-    if not m:
-        raise RuntimeError(f"{path}: no 'adhesion ... Pa' in its first line")
-    return float(m.group(1)), float(next(iter(doc["materials"].values()))["wall_surface_energy"])
+    n = re.search(r"interface shear at ([0-9.e+, -]+) Pa", first)
+    if not m or not n:
+        raise RuntimeError(f"{path}: no 'adhesion ... Pa' and 'interface shear at ... Pa' in its first line")
+    normal = [float(v) for v in n.group(1).split(",")]
+    return float(m.group(1)), float(next(iter(doc["materials"].values()))["wall_surface_energy"]), normal
 
 
-def one_run(a, name, sets):
-    """RUNS/clay_blade/<name> (with --reuse the run already there): its means and the
-    rows' scatter of -F_x over the second half of the travel."""
-    run = os.path.join(a.runs, "clay_blade", name)
+def one_run(a, name, sets, packing=""):
+    """RUNS/clay_blade<packing>/<name> (with --reuse the run already there; packing "" is
+    the deck's bed, "_s<seed>" another seed's): its means over the second half of the
+    travel and its face slip."""
+    run = os.path.join(a.runs, "clay_blade" + packing, name)
+    if packing:
+        sets = dict(sets, **{"particles.generate.seed": packing[2:]})
     if not (a.reuse and os.path.exists(os.path.join(run, "series.csv"))):
         cut_runs.run(DECK, run, sets, a.np)
     s = cut_runs.cut_summary(run)
-    rows = cut_runs.series_rows(run)
-    late = [-float(r["blade_fx"]) for r in rows if abs(float(r["blade_dx"])) > 0.5 * s["travel"]]
-    s["fx_sd"] = (sum((f - s["fx"]) ** 2 for f in late) / (len(late) - 1)) ** 0.5
     s["face_slip"], s["chip_slip"], deck = face_slip(run)
     s["geometry"] = blade_geometry(deck)
     return s
@@ -111,55 +132,100 @@ def face_slip(run):
 
 
 def runs(a, size, load):
-    """The cohesive cut and the one with the calibrated blade adhesion (full size only:
-    at CI size there are no clay rows)."""
+    """The cohesive cut, the one with the blade adhesion calibrated at 2 and 5 kPa and the
+    one with the adhesion calibrated at the face's stresses, each on the deck's bed and
+    the PACKINGS' (full size only: at CI size there are no clay rows). Per cut, its
+    packings' summaries, the deck's bed first."""
     if size != "full":
         return None
     _, gamma_w = adhesion_values()
-    return {"cohesive": one_run(a, "cohesive", {}),
-            "adhesive": one_run(a, "adhesive", {"materials.clay.wall_surface_energy": repr(gamma_w)})}
+    _, gamma_face = adhesion_values(ADHESIVE_FACE)
+    cuts = {"cohesive": {}, "adhesive": {"materials.clay.wall_surface_energy": repr(gamma_w)},
+            "adhesive_face": {"materials.clay.wall_surface_energy": repr(gamma_face)}}
+    return {name: [one_run(a, name, sets, packing) for packing in [""] + [f"_s{seed}" for seed in PACKINGS]]
+            for name, sets in cuts.items()}
+
+
+def pooled(packings):
+    """The mean of the packings' -F_x over the second half of the travel and its standard
+    error (their spread over sqrt(n): the packings scatter more than a cut's rows)."""
+    fx = [p["fx"] for p in packings]
+    mean = sum(fx) / len(fx)
+    se = (sum((f - mean) ** 2 for f in fx) / (len(fx) - 1) / len(fx)) ** 0.5 if len(fx) > 1 else float("nan")
+    return mean, se
+
+
+def face_normal_stress(fh, g, a):
+    """The mean normal stress [Pa] on the blade's face in Miedema's dry equilibrium giving
+    F_h = fh: K2 cos(delta) over the face, its length h_b / sin(alpha) times w
+    (F_h = K2 sin(alpha + delta) + A cos(alpha) without pore pressure)."""
+    al, d = math.radians(g["alpha"]), math.radians(g["delta"])
+    length = g["h_b"] / math.sin(al)
+    k2 = (fh - a * g["h_b"] * g["width"] / math.sin(al) * math.cos(al)) / math.sin(al + d)
+    return k2 * math.cos(d) / (length * g["width"])
 
 
 def rows(table, runs, ci):
     if ci or runs is None:
         return
     c, phi = lab_values()
-    s = runs["cohesive"]
+    geometry = runs["cohesive"][0]["geometry"]  # one deck: the packings share the blade
+    n = len(runs["cohesive"])
 
-    def equilibrium(run, delta=None, a=0.0):
-        """-F_h of Miedema's c-phi(-a) layer for that run's blade; delta defaults to the deck's."""
-        g = run["geometry"]
+    def equilibrium(delta=None, a=0.0):
+        """-F_h of Miedema's c-phi(-a) layer for the deck's blade; delta defaults to the deck's."""
+        g = geometry
         return miedema.cohesive(g["alpha"], phi, g["delta"] if delta is None else delta, H_I, g["h_b"], g["width"], c,
                                 a=a, rho_b=RHO_B)[0]
 
-    fh = fh_cohesive = equilibrium(s)
-    flow = miedema.flow_type(s["geometry"]["alpha"], c, H_I, s["geometry"]["width"])
-    what = f"c {c / 1e3:.1f} kPa, phi {phi:.1f} deg (lab), delta {s['geometry']['delta']:.0f} deg"
-    err = s["fx"] / fh - 1.0
-    table.add("clay_blade (cohesive)", f"mean F_h over the second half of the travel vs the c-phi equilibrium, {what}",
-              f"{s['fx']:.3f} N (rows scatter {s['fx_sd']:.3f} N)", f"{fh:.3f} N", f"{100 * err:+.0f}%",
-              ("pass" if abs(err) <= TOL else "FAIL") + " (30%)", False)
+    def kerf(name):
+        mean, se = pooled(runs[name])
+        return mean, f"{mean:.3f} +- {se:.2g} N ({n} packings)"
+
+    def compared(case, quantity, name, fh):
+        mean, text = kerf(name)
+        err = mean / fh - 1.0
+        table.add(case, quantity, text, f"{fh:.3f} N", f"{100 * err:+.0f}%",
+                  ("pass" if abs(err) <= TOL else "FAIL") + " (30%)", False)
+        table.add(case, "the same, each packing (the deck's bed first)",
+                  ", ".join(f"{p['fx']:.3f}" for p in runs[name]) + " N", "-", "-", "reported", False)
+        return mean
+
+    fh_cohesive = equilibrium()
+    flow = miedema.flow_type(geometry["alpha"], c, H_I, geometry["width"])
+    what = f"c {c / 1e3:.1f} kPa, phi {phi:.1f} deg (lab), delta {geometry['delta']:.0f} deg"
+    f0 = compared("clay_blade (cohesive)",
+                  f"mean F_h over the second half of the travel vs the c-phi equilibrium, {what}", "cohesive",
+                  fh_cohesive)
     table.add("clay_blade (cohesive)", "the same vs the flow-type estimate 2 tan(alpha/2) c h_i w (phi = delta = 0)",
-              f"{s['fx']:.3f} N", f"{flow:.3f} N", f"{100 * (s['fx'] / flow - 1):+.0f}%",
-              "reported (friction left out)", False)
-    ad, _ = adhesion_values()
-    s = runs["adhesive"]
-    fh = equilibrium(s, a=ad)
-    err = s["fx"] / fh - 1.0
-    table.add("clay_blade (adhesive)", f"the same with the blade's adhesion: vs the c-phi-a equilibrium, {what}, "
-              f"a {ad / 1e3:.2f} kPa (interface shear)",
-              f"{s['fx']:.3f} N (rows scatter {s['fx_sd']:.3f} N)", f"{fh:.3f} N", f"{100 * err:+.0f}%",
-              ("pass" if abs(err) <= TOL else "FAIL") + " (30%)", False)
-    f0 = runs["cohesive"]["fx"]
-    table.add("clay_blade (adhesive)", "what the adhesion adds: F_h(a) / F_h(0)", f"{s['fx'] / f0:.2f}",
-              f"{fh / fh_cohesive:.2f}", f"{100 * ((s['fx'] / f0) / (fh / fh_cohesive) - 1):+.0f}%", "reported",
-              False)
-    stuck = equilibrium(s, delta=phi, a=c)
+              f"{f0:.3f} N", f"{flow:.3f} N", f"{100 * (f0 / flow - 1):+.0f}%", "reported (friction left out)", False)
+
+    ad, _, normal = calibrated_adhesion(ADHESIVE)
+    fh = equilibrium(a=ad)
+    fa = compared("clay_blade (adhesive)", f"the same with the blade's adhesion: vs the c-phi-a equilibrium, {what}, "
+                  f"a {ad / 1e3:.2f} kPa (interface shear)", "adhesive", fh)
+    table.add("clay_blade (adhesive)", "what the adhesion adds: F_h(a) / F_h(0)", f"{fa / f0:.2f}",
+              f"{fh / fh_cohesive:.2f}", f"{100 * ((fa / f0) / (fh / fh_cohesive) - 1):+.0f}%", "reported", False)
+    stuck = equilibrium(delta=phi, a=c)
     table.add("clay_blade (adhesive)", "the same vs the equilibrium of a face that does not slip (the clay shears "
-              "beside it: delta = phi, a = c)", f"{s['fx']:.3f} N", f"{stuck:.3f} N",
-              f"{100 * (s['fx'] / stuck - 1):+.0f}%", "reported (upper bound)", False)
-    for name in ("cohesive", "adhesive"):
-        r = runs[name]
-        table.add(f"clay_blade ({name})", "face slip at the end: median speed up the face of the grains touching "
-                  "the blade / of the grains 1.5-3.5 mm in front of it",
-                  f"{r['face_slip']:.3f} / {r['chip_slip']:.3f} m/s", "-", "-", "reported", False)
+              "beside it: delta = phi, a = c)", f"{fa:.3f} N", f"{stuck:.3f} N",
+              f"{100 * (fa / stuck - 1):+.0f}%", "reported (upper bound)", False)
+    table.add("clay_blade (adhesive)", "the face's mean normal stress in that c-phi-a equilibrium (K2 cos delta over "
+              "the face), against the stresses the adhesion was calibrated at",
+              "-", f"{face_normal_stress(fh, geometry, ad) / 1e3:.1f} kPa", "-",
+              f"reported (calibrated at {', '.join(f'{v / 1e3:g}' for v in normal)} kPa)", False)
+
+    ad_face, _, normal_face = calibrated_adhesion(ADHESIVE_FACE)
+    fh = equilibrium(a=ad_face)
+    case = "clay_blade (adhesive, face stress)"
+    fa = compared(case, f"the blade's adhesion calibrated at the face's stresses "
+                  f"({', '.join(f'{v / 1e3:g}' for v in normal_face)} kPa; the equilibrium's face "
+                  f"{face_normal_stress(fh, geometry, ad_face) / 1e3:.1f} kPa): vs the c-phi-a equilibrium, {what}, "
+                  f"a {ad_face / 1e3:.2f} kPa", "adhesive_face", fh)
+    table.add(case, "what the adhesion adds: F_h(a) / F_h(0)", f"{fa / f0:.2f}", f"{fh / fh_cohesive:.2f}",
+              f"{100 * ((fa / f0) / (fh / fh_cohesive) - 1):+.0f}%", "reported", False)
+    for name, case in (("cohesive", "cohesive"), ("adhesive", "adhesive"), ("adhesive_face", "adhesive, face stress")):
+        table.add(f"clay_blade ({case})", "face slip at the end: median speed up the face of the grains touching "
+                  "the blade / of the grains 1.5-3.5 mm in front of it, each packing",
+                  ", ".join(f"{p['face_slip']:.3f} / {p['chip_slip']:.3f}" for p in runs[name]) + " m/s", "-", "-",
+                  "reported", False)
