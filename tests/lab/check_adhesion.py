@@ -22,6 +22,8 @@ import sys
 
 import yaml
 
+from checks import check, outcome
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(REPO, "scripts", "lab"))
@@ -30,13 +32,7 @@ import shear  # noqa: E402
 
 ADHESION_TOL = 0.15  # calibrate.py's 5% plus the rows' scatter (0.1-0.3 kPa a run)
 LOW_STRESS_ADHESIVE = os.path.join(REPO, "cases", "materials", "clay_chen_adhesive.yaml")
-FAILED = []
 
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        FAILED.append(what)
 
 
 def shear_runs(material, out, kerf, normal):
@@ -74,10 +70,7 @@ def main():
         check(r["grip"] >= shear.GRIP_SLIDES,
               f"clay_chen_adhesive.yaml (calibrated at 2 and 5 kPa) at {r['sigma_n_target']:g} Pa: the slip goes "
               f"into the clay beside the plate (grip {r['grip']:.2f})")
-    if FAILED:
-        print(f"{len(FAILED)} check(s) failed")
-        sys.exit(1)
-    print("all checks passed")
+    sys.exit(outcome())
 
 
 if __name__ == "__main__":

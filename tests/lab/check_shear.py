@@ -24,6 +24,8 @@ import sys
 import numpy as np
 import yaml
 
+from checks import check, outcome
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts", "lab"))
 import lab  # noqa: E402
@@ -39,13 +41,7 @@ HOLD_TOL = 0.03
 SOIL_HOLD_TOL = 0.08
 COULOMB_TOL = 0.03          # tau may exceed mu sigma_n by this (rows' noise), no more
 WALL_GAMMA_FRACTION = 0.25  # wall surface energy of part 2, of the grains' own
-FAILED = []
 
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        FAILED.append(what)
 
 
 def run(material, out, kerf, normal=NORMAL, extra=()):
@@ -103,10 +99,7 @@ def main():
     check(mu * s < soil["tau_sliding"] <= soil["tau_peak"] <= envelope,
           f"soil plate: mu sigma_n ({mu * s:.4g} Pa) < tau sliding {soil['tau_sliding']:.4g} Pa <= peak "
           f"{soil['tau_peak']:.4g} Pa <= c + sigma_n tan(phi) ({envelope:.4g} Pa)")
-    if FAILED:
-        print(f"{len(FAILED)} check(s) failed")
-        sys.exit(1)
-    print("all checks passed")
+    sys.exit(outcome())
 
 
 if __name__ == "__main__":

@@ -30,19 +30,15 @@ import sys
 
 import yaml
 
+from checks import check, outcome
+
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(REPO, "scripts", "lab"))
 import lab  # noqa: E402
 
-FAILED = []
 SMOOTH = 0.05   # friction of the smooth sand in the repose comparison
 COHESION_TOL = 0.15  # the calibration's 5% plus twice the scatter between packings
 
-
-def check(ok, what):
-    print(("ok:   " if ok else "FAIL: ") + what)
-    if not ok:
-        FAILED.append(what)
 
 
 def check_confinement(res):
@@ -147,8 +143,7 @@ def main():
         clay(material, work, targets)
     else:
         {"sand": sand, "rock": rock}[mode](material, work)
-    print(f"{len(FAILED)} check(s) failed" if FAILED else "all checks passed")
-    return 1 if FAILED else 0
+    return outcome()
 
 
 if __name__ == "__main__":
