@@ -18,7 +18,7 @@ that adhesion is the comparison the adhesion term is judged by.
 
 Each cut is made on three packings (the deck's bed, seed 11, and the PACKINGS' seeds), and
 the rows compare their mean (+- its standard error over the packings, which scatter by
-about 20%, more than a cut's own rows) with the reference."""
+about 20%, more than one cut's mean is uncertain by) with the reference."""
 import glob
 import math
 import os
@@ -148,7 +148,8 @@ def runs(a, size, load):
 
 def pooled(packings):
     """The mean of the packings' -F_x over the second half of the travel and its standard
-    error (their spread over sqrt(n): the packings scatter more than a cut's rows)."""
+    error (their spread over sqrt(n): the packings scatter more than one cut's mean is
+    uncertain by)."""
     fx = [p["fx"] for p in packings]
     mean = sum(fx) / len(fx)
     se = (sum((f - mean) ** 2 for f in fx) / (len(fx) - 1) / len(fx)) ** 0.5 if len(fx) > 1 else float("nan")
@@ -178,14 +179,11 @@ def rows(table, runs, ci):
         return miedema.cohesive(g["alpha"], phi, g["delta"] if delta is None else delta, H_I, g["h_b"], g["width"], c,
                                 a=a, rho_b=RHO_B)[0]
 
-    def kerf(name):
-        mean, se = pooled(runs[name])
-        return mean, f"{mean:.3f} +- {se:.2g} N ({n} packings)"
-
     def compared(case, quantity, name, fh):
-        mean, text = kerf(name)
+        """The rows of cut `name`'s pooled -F_x against fh, and of each packing's; the mean."""
+        mean, se = pooled(runs[name])
         err = mean / fh - 1.0
-        table.add(case, quantity, text, f"{fh:.3f} N", f"{100 * err:+.0f}%",
+        table.add(case, quantity, f"{mean:.3f} +- {se:.2g} N ({n} packings)", f"{fh:.3f} N", f"{100 * err:+.0f}%",
                   ("pass" if abs(err) <= TOL else "FAIL") + " (30%)", False)
         table.add(case, "the same, each packing (the deck's bed first)",
                   ", ".join(f"{p['fx']:.3f}" for p in runs[name]) + " N", "-", "-", "reported", False)
