@@ -59,21 +59,26 @@ def lab_values(path=MATERIAL):
 def adhesion_values(path=ADHESIVE):
     """The adhesion [Pa] calibrate.py measured (first line) and the wall surface energy
     [J/m^2] that gives it."""
-    return calibrated_adhesion(path)[:2]
+    cal = calibrated_adhesion(path)
+    return cal["adhesion"], cal["wall_surface_energy"]
 
 
 def calibrated_adhesion(path):
-    """adhesion_values and the normal stresses [Pa] of the interface shear it was
-    calibrated at, from the material's first line."""
+    """From a material calibrate.py wrote for an adhesion target: the adhesion [Pa], the
+    wall surface energy [J/m^2], the normal stresses [Pa] of the interface shear it was
+    calibrated at, and the sliding tau / sigma_n of the same clay without a wall surface
+    energy there (the interface's own friction, its tan delta), from its first line."""
     with open(path) as f:
         first = f.readline()
         doc = yaml.safe_load(f)
-    m = re.search(r"adhesion ([0-9.e+-]+) Pa", first)
+    m = re.search(r"adhesion ([0-9.e+-]+) Pa over the cohesionless interface \(tau / sigma_n ([0-9.e+-]+)\)", first)
     n = re.search(r"interface shear at ([0-9.e+, -]+) Pa", first)
     if not m or not n:
-        raise RuntimeError(f"{path}: no 'adhesion ... Pa' and 'interface shear at ... Pa' in its first line")
-    normal = [float(v) for v in n.group(1).split(",")]
-    return float(m.group(1)), float(next(iter(doc["materials"].values()))["wall_surface_energy"]), normal
+        raise RuntimeError(f"{path}: no 'adhesion ... Pa over the cohesionless interface (tau / sigma_n ...)' and "
+                           "'interface shear at ... Pa' in its first line")
+    return {"adhesion": float(m.group(1)), "interface_ratio": float(m.group(2)),
+            "wall_surface_energy": float(next(iter(doc["materials"].values()))["wall_surface_energy"]),
+            "normal": [float(v) for v in n.group(1).split(",")]}
 
 
 def one_run(a, name, sets, packing=""):
@@ -198,7 +203,8 @@ def rows(table, runs, ci):
     table.add("clay_blade (cohesive)", "the same vs the flow-type estimate 2 tan(alpha/2) c h_i w (phi = delta = 0)",
               f"{f0:.3f} N", f"{flow:.3f} N", f"{100 * (f0 / flow - 1):+.0f}%", "reported (friction left out)", False)
 
-    ad, _, normal = calibrated_adhesion(ADHESIVE)
+    cal = calibrated_adhesion(ADHESIVE)
+    ad, normal = cal["adhesion"], cal["normal"]
     fh = equilibrium(a=ad)
     fa = compared("clay_blade (adhesive)", f"the same with the blade's adhesion: vs the c-phi-a equilibrium, {what}, "
                   f"a {ad / 1e3:.2f} kPa (interface shear)", "adhesive", fh)
@@ -213,7 +219,8 @@ def rows(table, runs, ci):
               "-", f"{face_normal_stress(fh, geometry, ad) / 1e3:.1f} kPa", "-",
               f"reported (calibrated at {', '.join(f'{v / 1e3:g}' for v in normal)} kPa)", False)
 
-    ad_face, _, normal_face = calibrated_adhesion(ADHESIVE_FACE)
+    cal = calibrated_adhesion(ADHESIVE_FACE)
+    ad_face, normal_face = cal["adhesion"], cal["normal"]
     fh = equilibrium(a=ad_face)
     case = "clay_blade (adhesive, face stress)"
     fa = compared(case, f"the blade's adhesion calibrated at the face's stresses "
@@ -222,6 +229,17 @@ def rows(table, runs, ci):
                   f"a {ad_face / 1e3:.2f} kPa", "adhesive_face", fh)
     table.add(case, "what the adhesion adds: F_h(a) / F_h(0)", f"{fa / f0:.2f}", f"{fh / fh_cohesive:.2f}",
               f"{100 * ((fa / f0) / (fh / fh_cohesive) - 1):+.0f}%", "reported", False)
+    # Miedema's delta is the interface's sliding friction; the spheres on the plate slide at
+    # less than their contact coefficient (they roll some), and the interface test measures it.
+    delta_lab = math.degrees(math.atan(cal["interface_ratio"]))
+    why = (f"the delta the interface test measures at the face's stresses (the clay without a wall surface energy "
+           f"slides at tau / sigma_n {cal['interface_ratio']:.3f} at "
+           f"{', '.join(f'{v / 1e3:g}' for v in normal_face)} kPa: {delta_lab:.1f} deg)")
+    for name, label, a, mean in (("cohesive", "cohesive", 0.0, f0), ("adhesive_face", "adhesive, face stress",
+                                                                      ad_face, fa)):
+        ref = equilibrium(delta=delta_lab, a=a)
+        table.add(f"clay_blade ({label})", f"the same vs the equilibrium with {why}", f"{mean:.3f} N", f"{ref:.3f} N",
+                  f"{100 * (mean / ref - 1):+.0f}%", "reported", False)
     for name, case in (("cohesive", "cohesive"), ("adhesive", "adhesive"), ("adhesive_face", "adhesive, face stress")):
         table.add(f"clay_blade ({case})", "face slip at the end: median speed up the face of the grains touching "
                   "the blade / of the grains 1.5-3.5 mm in front of it, each packing",
