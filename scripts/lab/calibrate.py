@@ -488,10 +488,7 @@ def shear_measurer(t, a, reference):
         if grip >= shear.GRIP_SLIDES:
             print(f"warning: the slip moved into the layer (grip {grip:.2f}): the adhesion measured is the soil's "
                   "strength beside the plate, its ceiling")
-        # The reference's tau / sigma_n at this run's own normal stress (the servo holds each
-        # within a few per cent of its target, not at the same value).
-        excess = [r["tau_sliding"] - r0["tau_sliding"] / r0["sigma_n"] * r["sigma_n"]
-                  for r, r0 in zip(res["runs"], reference["runs"])]
+        excess = shear.adhesion_excess(res["runs"], reference["runs"])
         return {"adhesion": sum(excess) / len(excess), "fit_adhesion": res["fit"]["adhesion"],
                 "friction_angle": res["fit"]["friction_angle"], "grip": grip}, res["wall_seconds"]
     return measure

@@ -171,6 +171,15 @@ def run_stress(args, grain, mats, spec, c, sigma_n, work):
             "curve": {"slip": slip, "tau": tau, "sigma_n": sig}}
 
 
+def adhesion_excess(runs, reference):
+    """Per normal stress, the excess of a run's sliding shear stress over the cohesionless
+    interface's: `reference` holds the runs of the same grains without a wall surface
+    energy, whose tau / sigma_n is taken at each run's own sigma_n (the servo holds each
+    within a few per cent of its target, not at the same value). Miedema's adhesion a,
+    stress by stress."""
+    return [r["tau_sliding"] - r0["tau_sliding"] / r0["sigma_n"] * r["sigma_n"] for r, r0 in zip(runs, reference)]
+
+
 def fit_envelope(sigma, tau):
     """Least-squares tau = a + sigma tan(delta): adhesion [Pa], delta [deg]."""
     slope, a = np.polyfit(np.asarray(sigma, float), np.asarray(tau, float), 1)

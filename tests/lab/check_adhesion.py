@@ -34,7 +34,6 @@ ADHESION_TOL = 0.15  # calibrate.py's 5% plus the rows' scatter (0.1-0.3 kPa a r
 LOW_STRESS_ADHESIVE = os.path.join(REPO, "cases", "materials", "clay_chen_adhesive.yaml")
 
 
-
 def shear_runs(material, out, kerf, normal):
     args = ["shear", material, "--out", out, "--normal", ",".join(f"{s:g}" for s in normal)]
     if kerf:
@@ -54,7 +53,7 @@ def main():
 
     reference = shear_runs(base, os.path.join(work, "reference"), kerf, normal)
     runs = shear_runs(face, os.path.join(work, "face"), kerf, normal)
-    excess = [r["tau_sliding"] - ref["tau_sliding"] / ref["sigma_n"] * r["sigma_n"] for r, ref in zip(runs, reference)]
+    excess = shear.adhesion_excess(runs, reference)
     a = sum(excess) / len(excess)
     target = float(t["adhesion"])
     check(abs(a / target - 1.0) <= ADHESION_TOL,
