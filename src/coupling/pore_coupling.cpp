@@ -232,10 +232,18 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
       return scaled ? (1.0 - tool[a]) * wa : wa;
     };
   };
-  // Without tools the scale is exactly 1, so the source is the same bits as before.
-  grid_->set(FluidField::VelocityX, velocity(0, jx, true));
-  grid_->set(FluidField::VelocityY, velocity(1, jy, true));
-  grid_->set(FluidField::VelocityZ, velocity(2, jz, true));
+  // Without tools the scale is exactly 1, so the source is the same bits as before. With
+  // the tools' face shares the free part is the face's, not the cells'.
+  const bool face_shares = spec_.tool_face_shares && !tools.empty();
+  grid_->set(FluidField::VelocityX, velocity(0, jx, !face_shares));
+  grid_->set(FluidField::VelocityY, velocity(1, jy, !face_shares));
+  grid_->set(FluidField::VelocityZ, velocity(2, jz, !face_shares));
+  if (face_shares) {
+    const std::array<std::vector<double>, 3> share = face_tool_shares(g, own, tools, tc);
+    const FluidField open[3] = {FluidField::FaceOpenX, FluidField::FaceOpenY, FluidField::FaceOpenZ};
+    for (std::size_t d = 0; d < 3; ++d)
+      grid_->set(open[d], [&, d](int i, int j, int k) { return 1.0 - share[d][at(i, j, k)]; });
+  }
   std::optional<FluidField> face_weight;
   if (spec_.solid_weighted_faces) {
     // The grains' solid fraction of the part the tool leaves free (grains pushed along by
@@ -249,7 +257,7 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
     });
   }
   grid_->divergence(FluidField::VelocityX, FluidField::VelocityY, FluidField::VelocityZ, FluidField::Source,
-                    face_weight);
+                    face_weight, face_shares);
   if (!tools.empty() && displaces) {
     // A closing cell hands over its tool's displacement net of its grains' strain, which
     // for a cell on a neighbouring rank comes from that rank (the ring around the owned

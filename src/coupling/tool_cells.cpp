@@ -69,6 +69,37 @@ double cell_tool_fraction(const DistanceFunction& distance, const Vec3& centre, 
   return sampled_fraction(distance, centre, spacing, centre_distance, SampleMemo{});
 }
 
+double face_tool_share(const DistanceFunction& distance, const Vec3& centre, const Vec3& spacing, int axis) {
+  const auto a = static_cast<std::size_t>(axis);
+  Vec3 face_centre = centre;
+  face_centre[axis] -= 0.5 * spacing[axis];
+  Vec3 extent = spacing;  // the face's extent: none across it
+  extent[axis] = 0.0;
+  Vec3 normal;
+  const double d_centre = distance(face_centre, normal);
+  const double reach = 0.5 * extent.norm();
+  if (d_centre >= reach) return 0.0;
+  if (d_centre <= -reach) return 1.0;
+  const std::size_t u = (a + 1) % 3, v = (a + 2) % 3;
+  const Vec3 patch = extent / kSub;
+  // A ramp narrower than this is a step (the surface parallel to the face).
+  const double step_width = 1e-9 * spacing.maxCoeff();
+  double covered = 0.0;
+  for (int b = 0; b < kSub; ++b)
+    for (int c = 0; c < kSub; ++c) {
+      Vec3 x = face_centre;
+      x[static_cast<int>(u)] += (c + 0.5 - 0.5 * kSub) * patch[static_cast<int>(u)];
+      x[static_cast<int>(v)] += (b + 0.5 - 0.5 * kSub) * patch[static_cast<int>(v)];
+      const double d = distance(x, normal);
+      const double width = normal.cwiseAbs().dot(patch);
+      if (width > step_width)
+        covered += std::clamp(0.5 - d / width, 0.0, 1.0);
+      else
+        covered += d < 0.0 ? 1.0 : (d > 0.0 ? 0.0 : 0.5);
+    }
+  return covered / (kSub * kSub);
+}
+
 double cell_openness(double f) {
   const double t = std::clamp(f / kToolSeal, 0.0, 1.0);
   return 1.0 - t * t * (3.0 - 2.0 * t);
@@ -230,6 +261,38 @@ ToolCells tool_cells(const FluidGridSpec& g, const CellWindow& own, std::span<co
         out.openness[o] = x.r[e];
       }
   return out;
+}
+
+std::array<std::vector<double>, 3> face_tool_shares(const FluidGridSpec& g, const CellWindow& own,
+                                                    std::span<const ToolShape> tools, const ToolCells& tc) {
+  std::array<std::vector<double>, 3> share;
+  for (std::vector<double>& s : share) s.assign(own.size(), 0.0);
+  const ToolCells::Rings& x = tc.rings;
+  const CellWindow& ext = x.window;
+  if (tools.empty() || ext.size() == 0) return share;
+  const int ring = (ext.n[0] - own.n[0]) / 2;
+  const std::ptrdiff_t stride[3] = {1, ext.n[0], static_cast<std::ptrdiff_t>(ext.n[0]) * ext.n[1]};
+  auto saturated = [](double f) { return f == 0.0 || f == 1.0; };
+  for (int c = 0; c < own.n[2]; ++c)
+    for (int b = 0; b < own.n[1]; ++b)
+      for (int a = 0; a < own.n[0]; ++a) {
+        const std::size_t e = ext.index(a + ring, b + ring, c + ring), o = own.index(a, b, c);
+        const std::array<int, 3>& cell = x.cell[e];
+        const Vec3 centre = g.lo + Vec3((cell[0] + 0.5) * g.spacing[0], (cell[1] + 0.5) * g.spacing[1],
+                                        (cell[2] + 0.5) * g.spacing[2]);
+        for (int d = 0; d < 3; ++d) {
+          const auto m = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(e) - stride[d]);
+          const double below = x.exists[m] ? x.f[m] : x.f[e];
+          if (saturated(x.f[e]) && below == x.f[e]) {
+            share[static_cast<std::size_t>(d)][o] = x.f[e];
+            continue;
+          }
+          double sum = 0.0;
+          for (const ToolShape& tool : tools) sum += face_tool_share(tool.distance, centre, g.spacing, d);
+          share[static_cast<std::size_t>(d)][o] = std::min(sum, 1.0);
+        }
+      }
+  return share;
 }
 
 void hand_over(const CellWindow& own, ToolCells& tc, const GrainStrain& grain_strain) {

@@ -467,12 +467,18 @@ void PressureGrid::compute_gradients() {
 }
 
 void PressureGrid::divergence(FluidField fx, FluidField fy, FluidField fz, FluidField out,
-                              std::optional<FluidField> face_weight) {
+                              std::optional<FluidField> face_weight, bool face_open) {
   const Vec3& h = spec_.spacing;
   const LocalField wx(da_, vec(fx)), wy(da_, vec(fy)), wz(da_, vec(fz));
   const LocalField* w[3] = {&wx, &wy, &wz};
   std::optional<LocalField> weight;
   if (face_weight) weight.emplace(da_, vec(*face_weight));
+  std::optional<LocalField> open[3];
+  if (face_open) {
+    open[0].emplace(da_, vec(FluidField::FaceOpenX));
+    open[1].emplace(da_, vec(FluidField::FaceOpenY));
+    open[2].emplace(da_, vec(FluidField::FaceOpenZ));
+  }
   OwnedField o(da_, vec(out));
   for_owned(da_, [&](PetscInt i, PetscInt j, PetscInt k) {
     const PetscInt at[3] = {i, j, k};
@@ -484,12 +490,13 @@ void PressureGrid::divergence(FluidField fx, FluidField fy, FluidField fz, Fluid
         const PetscInt step = side == 0 ? -1 : 1;
         const PetscInt nb = at[d] + step;
         double face = wc;
-        if (!spec_.periodic[du] && (nb < 0 || nb >= spec_.cells[du])) {
+        PetscInt n[3] = {i, j, k};
+        n[d] = nb;
+        const bool inside = spec_.periodic[du] || (nb >= 0 && nb < spec_.cells[du]);
+        if (!inside) {
           if (spec_.faces[static_cast<std::size_t>(2 * d + side)].kind == FluidFaceBC::Kind::NoFlow)
             face = 0.0;
         } else {
-          PetscInt n[3] = {i, j, k};
-          n[d] = nb;
           const double wn = (*w[d])(n[0], n[1], n[2]);
           face = 0.5 * (wc + wn);
           if (weight) {
@@ -497,6 +504,9 @@ void PressureGrid::divergence(FluidField fx, FluidField fy, FluidField fz, Fluid
             if (a + b > 0.0) face = (a * wc + b * wn) / (a + b);
           }
         }
+        // A cell's lower face is its own; its upper face is the next cell's lower one.
+        if (face_open && side == 0) face *= (*open[d])(i, j, k);
+        if (face_open && side == 1 && inside) face *= (*open[d])(n[0], n[1], n[2]);
         div += static_cast<double>(step) * face / h[d];
       }
     }

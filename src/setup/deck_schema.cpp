@@ -677,6 +677,14 @@ void declare_fluid(Section& root) {
           "skeleton velocity on a cell face for the grains' strain rate: the mean of the two cells', or "
           "their mean weighted by the grains' solid fraction (a dense layer moving into open water then "
           "strains none of its own cells; doc/pore_water.md)");
+  f.param("tool_faces", Type::Choice)
+      .choices_({"cell_fraction", "face_share"})
+      .default_("cell_fraction")
+      .doc_(
+          "grains' flux across a cell face a tool partly covers, for their strain rate: each cell's skeleton "
+          "velocity times its free part, averaged over the two cells, or the face's own open part times the "
+          "mean velocity (a bulldozed layer then strains exactly what the tool displaces; "
+          "doc/pore_water.md)");
   f.param("permeability", Type::Real)
       .unit_("m^2")
       .default_("0")

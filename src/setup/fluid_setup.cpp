@@ -156,6 +156,7 @@ void configure_fluid(const Deck& deck, Simulation& sim, const std::string& petsc
   spec.closure = closure_from_name(f.str("closure"));
   spec.grain_size_drag = f.str("grain_drag") == "grain_size";
   spec.solid_weighted_faces = f.str("skeleton_faces") == "solid_weighted";
+  spec.tool_face_shares = f.str("tool_faces") == "face_share";
   spec.mean_grain_diameter = d_mean;
   spec.cavitation = f.flag("cavitation");
   spec.vapour_pressure = f.real("vapour_pressure");

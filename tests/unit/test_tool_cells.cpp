@@ -104,6 +104,101 @@ TEST(ToolCells, ObliquePlaneWithinTwoPercentAndContinuous) {
   }
 }
 
+// Share of a cell's lower face on `axis` behind the plane by 64^2 midpoints (the reference).
+double fine_face_share(const Vec3& n, double c, const Vec3& centre, const Vec3& h, int axis) {
+  constexpr int m = 64;
+  const Vec3 u = n.normalized();
+  const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+  int inside = 0;
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) {
+      Vec3 x = centre;
+      x[axis] -= 0.5 * h[axis];
+      x[a] += ((i + 0.5) / m - 0.5) * h[a];
+      x[b] += ((j + 0.5) / m - 0.5) * h[b];
+      inside += u.dot(x) < c ? 1 : 0;
+    }
+  return static_cast<double>(inside) / (m * m);
+}
+
+// A face is covered or not by a plane parallel to it; an oblique plane covers the share
+// of the face behind it, within 2%, and moves it continuously.
+TEST(ToolCells, FaceShareIsTheFacesPartBehindTheSurface) {
+  const Vec3 h(0.004, 0.005, 0.006), centre(0.01, 0.02, 0.03);
+  for (int axis = 0; axis < 3; ++axis) {
+    const double face = centre[axis] - 0.5 * h[axis];
+    Vec3 n = Vec3::Zero();
+    n[axis] = 1.0;
+    EXPECT_EQ(face_tool_share(half_space(n, face + 1e-9), centre, h, axis), 1.0);
+    EXPECT_EQ(face_tool_share(half_space(n, face - 1e-9), centre, h, axis), 0.0);
+    EXPECT_EQ(face_tool_share(half_space(-n, -face + 1e-9), centre, h, axis), 1.0);  // the tool above
+    // A plane across the face, parallel to another axis: the share is the offset's.
+    Vec3 across = Vec3::Zero();
+    across[(axis + 1) % 3] = 1.0;
+    for (double s = -0.4; s <= 0.4; s += 0.05) {
+      const double x0 = centre[(axis + 1) % 3] + s * h[(axis + 1) % 3];
+      EXPECT_NEAR(face_tool_share(half_space(across, x0), centre, h, axis), s + 0.5, 1e-12)
+          << axis << " " << s;
+    }
+  }
+  for (const Vec3& n : {Vec3(1, 1, 1), Vec3(1, 0.3, 0), Vec3(0.5, -1, 2)})
+    for (int axis = 0; axis < 3; ++axis) {
+      double previous = 0.0, worst = 0.0, largest_step = 0.0;
+      constexpr int steps = 200;
+      const double reach = 0.6 * h.norm();
+      for (int k = 0; k <= steps; ++k) {
+        const double c = -reach + 2.0 * reach * k / steps + n.normalized().dot(centre);
+        const double share = face_tool_share(half_space(n, c), centre, h, axis);
+        worst = std::max(worst, std::abs(share - fine_face_share(n, c, centre, h, axis)));
+        if (k > 0) largest_step = std::max(largest_step, std::abs(share - previous));
+        previous = share;
+      }
+      EXPECT_LT(worst, 0.02) << n.transpose() << " axis " << axis;
+      EXPECT_LT(largest_step, 0.1) << n.transpose() << " axis " << axis;
+    }
+}
+
+// The faces of a turned plate: the shares taken from the cells' fractions where both
+// cells of a face are wholly in or out of the tool are those of measuring every face, on
+// one window and on two (ranks) alike.
+TEST(ToolCells, FaceSharesSkipOnlyFacesBetweenSaturatedCells) {
+  const FluidGridSpec g = grid_of(10, 3, 8);
+  ToolShape plate;
+  plate.distance =
+      turned_box(Vec3(0.012, -0.01, 0.004), Vec3(0.0145, 0.03, 0.03), Vec3(0.013, 0.0, 0.004), 0.5);
+  const ToolShape tools[] = {plate};
+  const CellWindow whole = whole_of(g);
+  const ToolCells tc = tool_cells(g, whole, tools, false);
+  const std::array<std::vector<double>, 3> share = face_tool_shares(g, whole, tools, tc);
+  int partial = 0, covered = 0;
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 10; ++i) {
+        const Vec3 centre = g.lo + Vec3((i + 0.5) * 0.004, (j + 0.5) * 0.004, (k + 0.5) * 0.004);
+        for (int d = 0; d < 3; ++d) {
+          const double s = share[static_cast<std::size_t>(d)][whole.index(i, j, k)];
+          EXPECT_EQ(s, face_tool_share(plate.distance, centre, g.spacing, d)) << i << " " << j << " " << k;
+          partial += s > 0.0 && s < 1.0 ? 1 : 0;
+          covered += s == 1.0 ? 1 : 0;
+        }
+      }
+  EXPECT_GT(partial, 10);
+  EXPECT_GT(covered, 5);
+  CellWindow left = whole, right = whole;
+  left.n[0] = 4;
+  right.lo[0] = 4;
+  right.n[0] = 6;
+  for (const CellWindow& w : {left, right}) {
+    const std::array<std::vector<double>, 3> part =
+        face_tool_shares(g, w, tools, tool_cells(g, w, tools, false));
+    for (int k = 0; k < w.n[2]; ++k)
+      for (int j = 0; j < w.n[1]; ++j)
+        for (int i = 0; i < w.n[0]; ++i)
+          for (std::size_t d = 0; d < 3; ++d)
+            EXPECT_EQ(part[d][w.index(i, j, k)], share[d][whole.index(w.lo[0] + i, j, k)]);
+  }
+}
+
 TEST(ToolCells, DisplacedWaterIsConservedAndClosedCellsTakeNone) {
   const FluidGridSpec g = grid_of(6, 5, 7);
   const CellWindow own = whole_of(g);

@@ -310,6 +310,66 @@ TEST(Coupling, SlabRisingThroughOpenWaterStrainsNoneOfItsCells) {
         mean, weighted, scale);
 }
 
+// A plate (the half-space z < Z) pushes a layer of grains up an undrained column at its
+// own speed U: grains, tool and the water in the pores move together, so no pressure
+// should rise anywhere. With each cell's free part on the faces, the face inside the
+// plate carries half of the partly filled cell's grain flux into the plate, and the cell
+// ahead is left with a compression of (1 - f) U / 2h; with the faces' own open part the
+// grains strain exactly what the plate displaces. Once with the plate's face in a cell
+// it barely enters (f = 0.05, open), once past the cell's closing (f = 0.5, handed over).
+TEST(Coupling, PlatePushingItsGrainsStrainsNoCellWithFaceShares) {
+  constexpr double d = 0.5e-3, U = 0.01, T = 1e-4;
+  const double h = 3.0 * d;
+  CouplingSpec spec = column_spec({2, 2, 16}, h);
+  spec.grid.periodic = {true, true, false};
+  spec.grid.faces[5] = {FluidFaceBC::Kind::Ambient, 0.0};
+  spec.kernel_half_width = 2.0 * d;
+  spec.permeability.fixed = 1e-20;  // undrained: any spurious source shows
+  for (const double fill : {0.05, 0.5}) {
+    const double z_plate = (3.0 + fill) * h;
+    std::vector<Vec3> x;
+    for (int k = 0; z_plate + (k + 1) * d <= 16 * h; ++k)
+      for (int j = 0; j < 6; ++j)
+        for (int i = 0; i < 6; ++i) x.emplace_back((i + 0.5) * d, (j + 0.5) * d, z_plate + (k + 0.5) * d);
+    ToolShape plate;
+    plate.distance = [z_plate](const Vec3& at, Vec3& normal) {
+      normal = Vec3::UnitZ();
+      return at[2] - z_plate;
+    };
+    plate.previous_distance = [z_plate, U, T](const Vec3& at, Vec3& normal) {
+      normal = Vec3::UnitZ();
+      return at[2] - (z_plate - U * T);
+    };
+    plate.velocity = Vec3(0.0, 0.0, U);
+    plate.max_speed = U;
+    plate.time = T;
+    const ToolShape tools[] = {plate};
+    auto largest_excess = [&](bool face_shares) {
+      CouplingSpec s = spec;
+      s.tool_face_shares = face_shares;
+      ParticleStore p = deal(x, 0.5 * d, Vec3(0.0, 0.0, U));
+      PoreCoupling coupling(MPI_COMM_WORLD, s);
+      coupling.set_hydrostatic_pressure();
+      coupling.exchange(p, tools, T);
+      double worst = 0.0;
+      coupling.grid().visit(FluidField::Pressure, [&](int, int, int k, double v) {
+        if (k > 3) worst = std::max(worst, std::abs(v - 1.0e5));  // the cells ahead of the plate
+      });
+      return global_max(worst);
+    };
+    // The residue's pressure over one interval in a cell of porosity about 0.48.
+    const double residue = (1.0 - fill) * U / (2.0 * h) * T / (0.48 * spec.compressibility);
+    const double cells = largest_excess(false), faces = largest_excess(true);
+    EXPECT_GT(cells, 0.2 * residue) << "fill " << fill;
+    EXPECT_LT(faces, 1e-6 * residue) << "fill " << fill;
+    if (rank() == 0)
+      std::printf(
+          "plate pushing its grains, f = %.2f: largest |p - p0| ahead of it %.4g Pa (cells' free parts), "
+          "%.4g Pa (faces' open parts); the residue (1 - f) U T / 2h n beta_f %.4g Pa\n",
+          fill, cells, faces, residue);
+  }
+}
+
 struct ColumnResult {
   double gradient = 0.0;     ///< -dp/dz over the bed interior [Pa/m]
   double porosity = 0.0;     ///< exact porosity of the lattice

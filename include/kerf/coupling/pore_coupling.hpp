@@ -62,6 +62,12 @@ struct CouplingSpec {
   /// water it displaces is the open cell's), or the plain mean (false), which gives half
   /// of that water to the layer's surface cell.
   bool solid_weighted_faces = false;
+  /// The grains' flux across a face a tool partly covers, for their strain rate: the
+  /// face's open part times the two cells' mean skeleton velocity (true: grains a tool
+  /// bulldozes strain exactly what it displaces, in the cell it is entering), or the mean
+  /// of the two cells' skeleton velocities each times its cell's free part 1 - f (false),
+  /// which leaves a compression of (1 - f) U / 2h in the cell ahead of a tool face.
+  bool tool_face_shares = false;
   double mean_grain_diameter = 2.0e-3;  ///< [m], for the stability estimate of grain_size_drag
   bool cavitation = true;
   double vapour_pressure = 2.34e3;     ///< [Pa absolute]

@@ -75,6 +75,13 @@ inline double tool_fraction_reach(const Vec3& spacing) { return 0.5 * spacing.no
 /// Sub-cell samples per cell (4 a side).
 inline constexpr std::size_t kToolCellSamples = 64;
 
+/// Tool share in [0, 1] of the lower face on `axis` of the cell centred at `centre` (the
+/// square at centre - spacing[axis] / 2 e_axis): each of 4 x 4 patches of the face counts
+/// the part of itself behind the locally flat surface (a ramp of the signed distance at
+/// its centre over its extent along the normal, which lies in the face). A plane
+/// parallel to the face covers all of it or none of it.
+double face_tool_share(const DistanceFunction& distance, const Vec3& centre, const Vec3& spacing, int axis);
+
 /// What tool_cells keeps between exchanges to skip what a tool cannot have changed: per
 /// tool and cell, and per sub-cell sample of the cells near its surface, when it was last
 /// measured, by how much it was then farther from the surface than needed to lie wholly
@@ -137,6 +144,14 @@ struct ToolCells {
 /// can have reached since it last measured them; the result is the same to the bit.
 ToolCells tool_cells(const FluidGridSpec& grid, const CellWindow& own, std::span<const ToolShape> tools,
                      bool displaces, ToolCellCache* cache = nullptr);
+/// The tools' share of the lower face on each axis of every owned cell, all tools
+/// together (at most 1), each vector indexed like `own`: the grains cross a face through
+/// its open part only (doc/pore_water.md "The faces a tool covers"). A face between two
+/// cells that `tc` found both wholly out of the tools, or both wholly in, is 0 or 1
+/// without being measured; the lower face of a closed axis's first cell is measured
+/// unless its cell is wholly in or out.
+std::array<std::vector<double>, 3> face_tool_shares(const FluidGridSpec& grid, const CellWindow& own,
+                                                    std::span<const ToolShape> tools, const ToolCells& tc);
 /// The grains' own strain over the interval in cell (i, j, k) (global indices, within
 /// one ring of the owned cells): the volume fraction of water they draw in, q T.
 using GrainStrain = std::function<double(int i, int j, int k)>;

@@ -93,6 +93,9 @@ enum class FluidField {
   ForceY,
   ForceZ,
   SkeletonWeight,
+  FaceOpenX,  ///< the open part of each cell's lower face on x (the tools' share taken off)
+  FaceOpenY,
+  FaceOpenZ,
   Count
 };
 
@@ -153,9 +156,11 @@ class PressureGrid {
   /// out = div(fx, fy, fz) by face values: the mean of the two cells', or with face_weight
   /// their mean weighted by that field (the plain mean where both weights are zero); a
   /// NoFlow face has no normal component, an open face takes the cell's value; periodic
-  /// axes wrap (collective).
+  /// axes wrap. With face_open (FaceOpenX..Z: the open part of each cell's lower face)
+  /// each face value is multiplied by its open part; the upper face of the grid's last
+  /// cell on a closed axis counts as open (collective).
   void divergence(FluidField fx, FluidField fy, FluidField fz, FluidField out,
-                  std::optional<FluidField> face_weight = std::nullopt);
+                  std::optional<FluidField> face_weight = std::nullopt, bool face_open = false);
 
   /// Copies fields on the window's cells to this rank: out[f * w.size() + w.index(..)]
   /// (collective: every rank calls it, with its own window). A caller with several
