@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <random>
 
@@ -262,6 +263,15 @@ TEST(Coupling, RigidTranslationMakesNoPressure) {
         max_excess, compression, porosity_change);
 }
 
+/// A coupling started from still water after one exchange of length T with the grains p.
+std::unique_ptr<PoreCoupling> after_one_exchange(const CouplingSpec& spec, ParticleStore& p,
+                                                 std::span<const ToolShape> tools, double T) {
+  auto coupling = std::make_unique<PoreCoupling>(MPI_COMM_WORLD, spec);
+  coupling->set_hydrostatic_pressure();
+  coupling->exchange(p, tools, T);
+  return coupling;
+}
+
 // A dense slab rising rigidly through open water, open above and below: its pores keep
 // their water, so no pressure should rise in it. With the plain mean of the two cells'
 // skeleton velocities on the faces, the slab's top cell takes half of the water the slab
@@ -288,14 +298,12 @@ TEST(Coupling, SlabRisingThroughOpenWaterStrainsNoneOfItsCells) {
     CouplingSpec s = spec;
     s.solid_weighted_faces = weighted;
     ParticleStore p = deal(x, 0.5 * d, Vec3(0.0, 0.0, U));
-    PoreCoupling coupling(MPI_COMM_WORLD, s);
-    coupling.set_hydrostatic_pressure();
-    coupling.exchange(p, {}, 1e-4);
+    const auto coupling = after_one_exchange(s, p, {}, 1e-4);
     std::vector<double> porosity;
-    coupling.grid().visit(FluidField::Porosity, [&](int, int, int, double n) { porosity.push_back(n); });
+    coupling->grid().visit(FluidField::Porosity, [&](int, int, int, double n) { porosity.push_back(n); });
     double worst = 0.0;
     std::size_t c = 0;
-    coupling.grid().visit(FluidField::Pressure, [&](int, int, int, double v) {
+    coupling->grid().visit(FluidField::Pressure, [&](int, int, int, double v) {
       if (porosity[c++] < 0.7) worst = std::max(worst, std::abs(v - 1.0e5));
     });
     return global_max(worst);
@@ -348,11 +356,9 @@ TEST(Coupling, PlatePushingItsGrainsStrainsNoCellWithFaceShares) {
       CouplingSpec s = spec;
       s.tool_face_shares = face_shares;
       ParticleStore p = deal(x, 0.5 * d, Vec3(0.0, 0.0, U));
-      PoreCoupling coupling(MPI_COMM_WORLD, s);
-      coupling.set_hydrostatic_pressure();
-      coupling.exchange(p, tools, T);
+      const auto coupling = after_one_exchange(s, p, tools, T);
       double worst = 0.0;
-      coupling.grid().visit(FluidField::Pressure, [&](int, int, int k, double v) {
+      coupling->grid().visit(FluidField::Pressure, [&](int, int, int k, double v) {
         if (k > 3) worst = std::max(worst, std::abs(v - 1.0e5));  // the cells ahead of the plate
       });
       return global_max(worst);
