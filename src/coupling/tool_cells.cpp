@@ -235,8 +235,7 @@ ToolCells tool_cells(const FluidGridSpec& g, const CellWindow& own, std::span<co
         int i = 0, j = 0, k = 0;
         if (!wrap(ext.lo[0] + a, 0, i) || !wrap(ext.lo[1] + b, 1, j) || !wrap(ext.lo[2] + c, 2, k)) continue;
         const std::size_t e = ext.index(a, b, c);
-        const Vec3 centre =
-            g.lo + Vec3((i + 0.5) * g.spacing[0], (j + 0.5) * g.spacing[1], (k + 0.5) * g.spacing[2]);
+        const Vec3 centre = g.centre(i, j, k);
         double now = 0.0, before = 0.0, most = 0.0;
         for (std::size_t t = 0; t < tools.size(); ++t) {
           const auto [f_now, f_before] = fractions(t, e, centre);
@@ -278,8 +277,7 @@ std::array<std::vector<double>, 3> face_tool_shares(const FluidGridSpec& g, cons
       for (int a = 0; a < own.n[0]; ++a) {
         const std::size_t e = ext.index(a + ring, b + ring, c + ring), o = own.index(a, b, c);
         const std::array<int, 3>& cell = x.cell[e];
-        const Vec3 centre = g.lo + Vec3((cell[0] + 0.5) * g.spacing[0], (cell[1] + 0.5) * g.spacing[1],
-                                        (cell[2] + 0.5) * g.spacing[2]);
+        const Vec3 centre = g.centre(cell[0], cell[1], cell[2]);
         for (int d = 0; d < 3; ++d) {
           const auto m = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(e) - stride[d]);
           const double below = x.exists[m] ? x.f[m] : x.f[e];

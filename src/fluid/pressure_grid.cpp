@@ -145,10 +145,7 @@ double PressureGrid::face_pressure(const FluidFaceBC& bc, PetscInt i, PetscInt j
   return spec_.hydrostatic.pressure_at(face, spec_.gravity, spec_.water_density);
 }
 
-Vec3 PressureGrid::centre(int i, int j, int k) const {
-  const Vec3& h = spec_.spacing;
-  return spec_.lo + Vec3((i + 0.5) * h[0], (j + 0.5) * h[1], (k + 0.5) * h[2]);
-}
+Vec3 PressureGrid::centre(int i, int j, int k) const { return spec_.centre(i, j, k); }
 
 void PressureGrid::set(FluidField field, const std::function<double(int, int, int)>& f) {
   if (field == FluidField::Permeability || field == FluidField::Storage) matrix_stale_ = true;

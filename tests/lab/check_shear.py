@@ -43,7 +43,6 @@ COULOMB_TOL = 0.03          # tau may exceed mu sigma_n by this (rows' noise), n
 WALL_GAMMA_FRACTION = 0.25  # wall surface energy of part 2, of the grains' own
 
 
-
 def run(material, out, kerf, normal=NORMAL, extra=()):
     args = ["shear", material, "--out", out, "--normal", normal, *extra]
     if kerf:

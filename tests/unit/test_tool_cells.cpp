@@ -174,7 +174,7 @@ TEST(ToolCells, FaceSharesSkipOnlyFacesBetweenSaturatedCells) {
   for (int k = 0; k < 8; ++k)
     for (int j = 0; j < 3; ++j)
       for (int i = 0; i < 10; ++i) {
-        const Vec3 centre = g.lo + Vec3((i + 0.5) * 0.004, (j + 0.5) * 0.004, (k + 0.5) * 0.004);
+        const Vec3 centre = g.centre(i, j, k);
         for (int d = 0; d < 3; ++d) {
           const double s = share[static_cast<std::size_t>(d)][whole.index(i, j, k)];
           EXPECT_EQ(s, face_tool_share(plate.distance, centre, g.spacing, d)) << i << " " << j << " " << k;

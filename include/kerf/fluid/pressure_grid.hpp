@@ -65,6 +65,10 @@ struct FluidGridSpec {
   double sealed_permeability = 0.0;
 
   double cell_volume() const { return spacing[0] * spacing[1] * spacing[2]; }
+  /// Centre of cell (i, j, k) (global indices).
+  Vec3 centre(int i, int j, int k) const {
+    return lo + Vec3((i + 0.5) * spacing[0], (j + 0.5) * spacing[1], (k + 0.5) * spacing[2]);
+  }
   Vec3 hi() const { return lo + Vec3(cells[0] * spacing[0], cells[1] * spacing[1], cells[2] * spacing[2]); }
 };
 
