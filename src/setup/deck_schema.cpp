@@ -679,12 +679,13 @@ void declare_fluid(Section& root) {
           "strains none of its own cells; doc/pore_water.md)");
   f.param("tool_faces", Type::Choice)
       .choices_({"cell_fraction", "face_share"})
-      .default_("cell_fraction")
+      .default_("face_share")
       .doc_(
-          "grains' flux across a cell face a tool partly covers, for their strain rate: each cell's skeleton "
-          "velocity times its free part, averaged over the two cells, or the face's own open part times the "
-          "mean velocity (a bulldozed layer then strains exactly what the tool displaces; "
-          "doc/pore_water.md)");
+          "grains' flux across a cell face a tool partly covers, for their strain rate: the face's own open "
+          "part times the two cells' mean skeleton velocity (a bulldozed layer then strains exactly what the "
+          "tool displaces), or each cell's skeleton velocity times its free part, averaged over the two cells "
+          "(cell_fraction, the default before 2026-12-24: a compression of (1 - f) U / 2h stays in the cell "
+          "ahead of a tool face; doc/pore_water.md)");
   f.param("permeability", Type::Real)
       .unit_("m^2")
       .default_("0")

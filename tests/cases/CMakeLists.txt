@@ -20,8 +20,8 @@ set(SMOKE_SAND --set particles.generate.region_hi=[0.04,0.03,0.01] --set particl
     --set time.duration=0 --set time.steps=300 --set output.series_interval=50)
 kerf_case_smoke(sand_blade_dry sand_blade_dry/case.yaml "blade_fx blade_fz blade_work" ${SMOKE_SAND})
 kerf_case_smoke(sand_blade_30m sand_blade_30m/case.yaml "blade_fx blade_water_fx pore_p_min" ${SMOKE_SAND})
-kerf_case_smoke(sand_blade_30m_face_share sand_blade_30m/case.yaml "blade_fx blade_water_fx pore_p_min" ${SMOKE_SAND}
-    --set fluid.tool_faces=face_share)
+kerf_case_smoke(sand_blade_30m_cell_fraction sand_blade_30m/case.yaml "blade_fx blade_water_fx pore_p_min" ${SMOKE_SAND}
+    --set fluid.tool_faces=cell_fraction)
 set(SMOKE_CLAY --set particles.generate.region_hi=[0.02,0.0118,0.004] --set particles.generate.settle_time=0.003
     --set time.duration=0 --set time.steps=300 --set output.series_interval=50)
 kerf_case_smoke(clay_blade_dry clay_blade/case.yaml "blade_fx blade_fz" ${SMOKE_CLAY} --set fluid.mode=off)

@@ -67,7 +67,7 @@ struct CouplingSpec {
   /// bulldozes strain exactly what it displaces, in the cell it is entering), or the mean
   /// of the two cells' skeleton velocities each times its cell's free part 1 - f (false),
   /// which leaves a compression of (1 - f) U / 2h in the cell ahead of a tool face.
-  bool tool_face_shares = false;
+  bool tool_face_shares = true;
   double mean_grain_diameter = 2.0e-3;  ///< [m], for the stability estimate of grain_size_drag
   bool cavitation = true;
   double vapour_pressure = 2.34e3;     ///< [Pa absolute]
