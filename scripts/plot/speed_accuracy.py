@@ -14,7 +14,7 @@ cut 10 mm deep (about 1,700 grains, minutes in all); full is the case itself.
 --case rock does the same on rock_linear_cut under 0 m of water (1,525 bonded grains,
 16 mm of the blade's travel; --size small and full are the same bed there), with its own
 page template (speed_accuracy_rock_head.md).
-Writes RUNS/ladder.json, RUNS/speed_accuracy.png and, with --doc, the page.
+Writes RUNS/ladder.json, RUNS/speed_accuracy.png and, with --doc, the page and its chart beside it.
 """
 import argparse
 import os
@@ -84,12 +84,12 @@ ROCK_PROBES = [
 CASES = {
     "sand": {"deck": os.path.join(ROOT, "cases", "sand_blade", "case.yaml"), "sizes": SIZES, "speed": 0.4,
              "ladder": LADDER, "other_grains": COARSE, "probes": PROBES, "head": "speed_accuracy_head.md",
-             "title": "sand_blade ({size}), wet, 0.4 m/s"},
+             "png": "speed_accuracy.png", "title": "sand_blade ({size}), wet, 0.4 m/s"},
     "rock": {"deck": os.path.join(ROOT, "cases", "rock_linear_cut", "case.yaml"),
              "sizes": {k: {"sets": {}, "travel": 0.016} for k in SIZES}, "speed": 1.0, "ladder": ROCK_LADDER,
              "other_grains": {"particles.generate.radius_min": 0.9e-3, "particles.generate.radius_max": 1.1e-3},
              "probes": ROCK_PROBES, "head": "speed_accuracy_rock_head.md",
-             "title": "rock_linear_cut, 0 m, 1 m/s"},
+             "png": "speed_accuracy_rock.png", "title": "rock_linear_cut, 0 m, 1 m/s"},
 }
 
 
@@ -186,6 +186,8 @@ def main():
         with open(a.doc, "w") as f:
             f.write(head.replace("@SIZE@", a.size).replace("@COMMIT@", commit).replace("@NP@", str(a.np))
                     .replace("@LADDER@", "\n".join(table)).replace("@PROBES@", "\n".join(stab)))
+        # The chart beside the page, under the name the page shows it by.
+        fig.savefig(os.path.join(os.path.dirname(os.path.abspath(a.doc)), case["png"]), dpi=110)
         print(f"wrote {a.doc}")
 
 
