@@ -70,7 +70,7 @@ ROCK_LADDER = [
     ("dt 0.25 (the case), coupling 1", {"fluid.coupling_interval": 1}, "fine"),
     ("dt 0.35, coupling 1", {"time.dt_fraction": 0.35, "fluid.coupling_interval": 1}, "fine"),
     ("dt 0.25, coupling 10 (the case)", {}, "fine"),
-    ("dt 0.25, coupling 50", {"fluid.coupling_interval": 50}, "fine"),
+    ("dt 0.25, coupling 30", {"fluid.coupling_interval": 30}, "fine"),
     ("dt 0.25, coupling 10, cells 7.5 mm (3 d)", {"fluid.cell_size": 0.0075}, "fine"),
     # Coarser grains do not fit: 3 interaction ranges across the 10 mm period allow at most
     # about 1.1x. The grain-size row goes finer instead (cells 2.5 diameters).
