@@ -239,7 +239,7 @@ void PoreCoupling::coarse_grain(const ParticleStore& p, std::span<const ToolShap
   grid_->set(FluidField::VelocityY, velocity(1, jy, !face_shares));
   grid_->set(FluidField::VelocityZ, velocity(2, jz, !face_shares));
   if (face_shares) {
-    const std::array<std::vector<double>, 3> share = face_tool_shares(g, own, tools, tc);
+    const std::array<std::vector<double>, 3> share = face_tool_shares(g, own, tools, tc, &face_cache_);
     const FluidField open[3] = {FluidField::FaceOpenX, FluidField::FaceOpenY, FluidField::FaceOpenZ};
     for (std::size_t d = 0; d < 3; ++d)
       grid_->set(open[d], [&, d](int i, int j, int k) { return 1.0 - share[d][at(i, j, k)]; });

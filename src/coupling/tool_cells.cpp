@@ -69,35 +69,86 @@ double cell_tool_fraction(const DistanceFunction& distance, const Vec3& centre, 
   return sampled_fraction(distance, centre, spacing, centre_distance, SampleMemo{});
 }
 
-double face_tool_share(const DistanceFunction& distance, const Vec3& centre, const Vec3& spacing, int axis) {
-  const auto a = static_cast<std::size_t>(axis);
+namespace {
+
+/// The remembered patches of one face of one tool (see SampleMemo).
+struct PatchMemo {
+  ToolCellCache::Measured* patches = nullptr;
+  std::size_t* kept = nullptr;      ///< counts the patches reused
+  std::size_t* measured = nullptr;  ///< counts the patches sampled
+  double time = 0.0, speed = 0.0;
+};
+
+/// The lower face on `axis` of the cell centred at `centre`: its centre and its extent.
+std::pair<Vec3, Vec3> lower_face(const Vec3& centre, const Vec3& spacing, int axis) {
   Vec3 face_centre = centre;
   face_centre[axis] -= 0.5 * spacing[axis];
   Vec3 extent = spacing;  // the face's extent: none across it
   extent[axis] = 0.0;
-  Vec3 normal;
-  const double d_centre = distance(face_centre, normal);
-  const double reach = 0.5 * extent.norm();
-  if (d_centre >= reach) return 0.0;
-  if (d_centre <= -reach) return 1.0;
+  return {face_centre, extent};
+}
+
+/// A face farther from the surface than half its diagonal lies wholly on one side.
+double face_reach(const Vec3& extent) { return 0.5 * extent.norm(); }
+
+/// face_tool_share of a face the surface may cross (|d_centre| below its reach).
+double patched_share(const DistanceFunction& distance, const Vec3& face_centre, const Vec3& extent, int axis,
+                     double step_width, const PatchMemo& memo) {
+  const auto a = static_cast<std::size_t>(axis);
   const std::size_t u = (a + 1) % 3, v = (a + 2) % 3;
   const Vec3 patch = extent / kSub;
-  // A ramp narrower than this is a step (the surface parallel to the face).
-  const double step_width = 1e-9 * spacing.maxCoeff();
+  // The ramp's width along a unit normal is at most |patch|: a patch farther than half of
+  // it from the surface is wholly in or out, whatever the normal there.
+  const double half_patch = 0.5 * patch.norm();
+  Vec3 normal;
   double covered = 0.0;
+  std::size_t n = 0;
   for (int b = 0; b < kSub; ++b)
-    for (int c = 0; c < kSub; ++c) {
+    for (int c = 0; c < kSub; ++c, ++n) {
+      ToolCellCache::Measured* kept = memo.patches ? memo.patches + n : nullptr;
+      if (kept && kept->slack > memo.speed * std::abs(memo.time - kept->time)) {
+        covered += kept->fraction;
+        ++*memo.kept;
+        continue;
+      }
       Vec3 x = face_centre;
       x[static_cast<int>(u)] += (c + 0.5 - 0.5 * kSub) * patch[static_cast<int>(u)];
       x[static_cast<int>(v)] += (b + 0.5 - 0.5 * kSub) * patch[static_cast<int>(v)];
       const double d = distance(x, normal);
       const double width = normal.cwiseAbs().dot(patch);
+      double part = 0.0;
       if (width > step_width)
-        covered += std::clamp(0.5 - d / width, 0.0, 1.0);
+        part = std::clamp(0.5 - d / width, 0.0, 1.0);
       else
-        covered += d < 0.0 ? 1.0 : (d > 0.0 ? 0.0 : 0.5);
+        part = d < 0.0 ? 1.0 : (d > 0.0 ? 0.0 : 0.5);
+      covered += part;
+      if (kept) {
+        *kept = {memo.time, std::abs(d) - half_patch, part};
+        ++*memo.measured;
+      }
     }
   return covered / (kSub * kSub);
+}
+
+/// A ramp narrower than this is a step (the surface parallel to the face).
+double step_width_of(const Vec3& spacing) { return 1e-9 * spacing.maxCoeff(); }
+
+/// A face of the grid by its cell (global, wrapped) and axis, the same on every rank.
+std::size_t face_key(const std::array<int, 3>& cell, const std::array<int, 3>& cells, int axis) {
+  const auto at = [](int i) { return static_cast<std::size_t>(i); };
+  return ((at(cell[2]) * at(cells[1]) + at(cell[1])) * at(cells[0]) + at(cell[0])) * 3 + at(axis);
+}
+
+}  // namespace
+
+double face_tool_share(const DistanceFunction& distance, const Vec3& centre, const Vec3& spacing, int axis) {
+  const auto [face_centre, extent] = lower_face(centre, spacing, axis);
+  Vec3 normal;
+  const double d_centre = distance(face_centre, normal);
+  const double reach = face_reach(extent);
+  if (d_centre >= reach) return 0.0;
+  if (d_centre <= -reach) return 1.0;
+  return patched_share(distance, face_centre, extent, axis, step_width_of(spacing), PatchMemo{});
 }
 
 double cell_openness(double f) {
@@ -263,12 +314,45 @@ ToolCells tool_cells(const FluidGridSpec& g, const CellWindow& own, std::span<co
 }
 
 std::array<std::vector<double>, 3> face_tool_shares(const FluidGridSpec& g, const CellWindow& own,
-                                                    std::span<const ToolShape> tools, const ToolCells& tc) {
+                                                    std::span<const ToolShape> tools, const ToolCells& tc,
+                                                    FaceShareCache* cache) {
   std::array<std::vector<double>, 3> share;
   for (std::vector<double>& s : share) s.assign(own.size(), 0.0);
   const ToolCells::Rings& x = tc.rings;
   const CellWindow& ext = x.window;
   if (tools.empty() || ext.size() == 0) return share;
+  if (cache) {
+    const bool same = cache->faces.size() == tools.size();
+    cache->faces.resize(tools.size());
+    cache->max_speed.resize(tools.size(), 0.0);
+    for (std::size_t t = 0; t < tools.size(); ++t) {
+      if (!same || cache->max_speed[t] != tools[t].max_speed) cache->faces[t].clear();
+      cache->max_speed[t] = tools[t].max_speed;
+    }
+  }
+  const double step_width = step_width_of(g.spacing);
+  // The faces each tool's surface crosses now: the cache keeps these alone.
+  std::vector<std::unordered_map<std::size_t, FaceShareCache::Patches>> crossed(cache ? tools.size() : 0);
+  // One face's share of tool t: 0 or 1 beyond the face's reach, else the patches, the
+  // cache's where the tool cannot have reached them since.
+  auto tool_share = [&](std::size_t t, const std::array<int, 3>& cell, const Vec3& centre, int axis) {
+    const ToolShape& tool = tools[t];
+    const auto [face_centre, extent] = lower_face(centre, g.spacing, axis);
+    Vec3 normal;
+    const double d_centre = tool.distance(face_centre, normal);
+    const double reach = face_reach(extent);
+    const bool cached = cache && tool.prescribed;
+    const std::size_t key = cached ? face_key(cell, g.cells, axis) : 0;
+    if (d_centre >= reach) return 0.0;
+    if (d_centre <= -reach) return 1.0;
+    PatchMemo memo;
+    if (cached) {
+      FaceShareCache::Patches& patches = crossed[t][key];
+      if (const auto it = cache->faces[t].find(key); it != cache->faces[t].end()) patches = it->second;
+      memo = {patches.data(), &cache->patches_kept, &cache->patches_measured, tool.time, tool.max_speed};
+    }
+    return patched_share(tool.distance, face_centre, extent, axis, step_width, memo);
+  };
   const int ring = (ext.n[0] - own.n[0]) / 2;
   const std::ptrdiff_t stride[3] = {1, ext.n[0], static_cast<std::ptrdiff_t>(ext.n[0]) * ext.n[1]};
   auto saturated = [](double f) { return f == 0.0 || f == 1.0; };
@@ -286,10 +370,12 @@ std::array<std::vector<double>, 3> face_tool_shares(const FluidGridSpec& g, cons
             continue;
           }
           double sum = 0.0;
-          for (const ToolShape& tool : tools) sum += face_tool_share(tool.distance, centre, g.spacing, d);
+          for (std::size_t t = 0; t < tools.size(); ++t) sum += tool_share(t, cell, centre, d);
           share[static_cast<std::size_t>(d)][o] = std::min(sum, 1.0);
         }
       }
+  if (cache)
+    for (std::size_t t = 0; t < tools.size(); ++t) cache->faces[t].swap(crossed[t]);
   return share;
 }
 

@@ -683,9 +683,9 @@ void declare_fluid(Section& root) {
       .doc_(
           "grains' flux across a cell face a tool partly covers, for their strain rate: the face's own open "
           "part times the two cells' mean skeleton velocity (a bulldozed layer then strains exactly what the "
-          "tool displaces), or each cell's skeleton velocity times its free part, averaged over the two cells "
-          "(cell_fraction, the default before 2026-12-24: a compression of (1 - f) U / 2h stays in the cell "
-          "ahead of a tool face; doc/pore_water.md)");
+          "tool displaces), or each cell's skeleton velocity times its free part, averaged over the two "
+          "cells (cell_fraction, the default before 2026-12-24: a compression of (1 - f) U / 2h stays in the "
+          "cell ahead of a tool face; doc/pore_water.md)");
   f.param("permeability", Type::Real)
       .unit_("m^2")
       .default_("0")

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "kerf/coupling/tool_cells.hpp"
 
@@ -353,6 +354,64 @@ TEST(ToolCells, CacheSkipsCellsAndKeepsTheBits) {
     const auto near = static_cast<std::size_t>(std::count(ever_near[k].begin(), ever_near[k].end(), 1));
     EXPECT_LT(cache.samples[k].size() / kToolCellSamples, near) << "tool " << k;
   }
+}
+
+// The face shares of a turning plate and a hauled block over 400 exchanges: with the
+// patch cache they are those of measuring every patch, bit for bit, and the cache keeps
+// only the faces a surface crosses now. A servo-held tool is measured every time.
+TEST(ToolCells, FaceShareCacheKeepsTheBits) {
+  const FluidGridSpec g = grid_of(14, 3, 12);
+  const CellWindow own = whole_of(g);
+  const Vec3 axis(0.028, 0.0, 0.024), plate_lo(0.028, -0.01, 0.004), plate_hi(0.03, 0.03, 0.02);
+  const double rate = 100.0, interval = 5e-5;
+  const Vec3 haul(2.0, 0.0, 0.0), block_lo(0.0, -0.01, 0.0), block_hi(0.006, 0.03, 0.01);
+  FaceShareCache cache, servo_cache;
+  std::size_t most_crossed = 0;
+  for (int e = 1; e <= 400; ++e) {
+    const double t = e * interval;
+    ToolShape plate;
+    plate.distance = turned_box(plate_lo, plate_hi, axis, rate * t);
+    plate.max_speed = rate * (plate_hi - axis).norm();
+    ToolShape block;
+    block.distance = box(block_lo + haul * t, block_hi + haul * t);
+    block.max_speed = haul.norm();
+    plate.time = block.time = t;
+    const ToolShape tools[] = {plate, block};
+    const ToolCells tc = tool_cells(g, own, tools, false);
+    const auto fresh = face_tool_shares(g, own, tools, tc);
+    const auto kept = face_tool_shares(g, own, tools, tc, &cache);
+    for (std::size_t d = 0; d < 3; ++d) ASSERT_EQ(kept[d], fresh[d]) << "exchange " << e << " axis " << d;
+    std::size_t crossed = 0;
+    for (std::size_t k = 0; k < 2; ++k) {
+      for (const auto& [face, patches] : cache.faces[k]) {
+        // A cached face is one the surface crosses now: its centre within the face's reach.
+        const int a = static_cast<int>(face % 3);
+        const std::size_t c = face / 3;
+        const int i = static_cast<int>(c % 14), j = static_cast<int>(c / 14 % 3),
+                  l = static_cast<int>(c / 42);
+        Vec3 centre = g.centre(i, j, l), normal;
+        centre[a] -= 0.5 * g.spacing[a];
+        Vec3 extent = g.spacing;
+        extent[a] = 0.0;
+        ASSERT_LT(std::abs(tools[k].distance(centre, normal)), 0.5 * extent.norm()) << "exchange " << e;
+      }
+      crossed += cache.faces[k].size();
+    }
+    most_crossed = std::max(most_crossed, crossed);
+    ToolShape held = block;
+    held.prescribed = false;
+    const ToolShape servo[] = {held};
+    const std::size_t before = servo_cache.patches_kept;
+    const auto by_servo = face_tool_shares(g, own, servo, tool_cells(g, own, servo, false), &servo_cache);
+    ASSERT_EQ(by_servo[0], face_tool_shares(g, own, servo, tool_cells(g, own, servo, false))[0]);
+    ASSERT_EQ(servo_cache.patches_kept, before);
+  }
+  // Both tools cross many faces over the run, yet most patches of the crossed faces keep
+  // their part from one exchange to the next.
+  EXPECT_GT(cache.patches_kept, cache.patches_measured);
+  EXPECT_GT(most_crossed, 0u);
+  std::printf("face patches: %zu kept, %zu measured; at most %zu faces crossed at once\n", cache.patches_kept,
+              cache.patches_measured, most_crossed);
 }
 
 // An earlier pose that is not the last exchange's (half an interval back) is measured,

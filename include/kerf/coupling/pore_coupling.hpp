@@ -189,6 +189,7 @@ class PoreCoupling {
   CellWindow window_;  ///< the particle window of the last coarse_grain()
   /// The cells the tools cannot have reached since they were last measured.
   ToolCellCache tool_cache_;
+  FaceShareCache face_cache_;
   double skeleton_porosity_sum_ = 0.0, skeleton_cells_ = 0.0;
   Vec3 skeleton_centres_max_ = Vec3::Zero(), skeleton_centres_min_ = Vec3::Zero();
 };

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <functional>
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 #include "kerf/core/vec3.hpp"
@@ -116,6 +117,24 @@ struct ToolCellCache {
   std::size_t reused = 0;        ///< earlier fractions that were the last exchange's now
 };
 
+/// Patches of a face (4 a side) that face_tool_share samples.
+inline constexpr std::size_t kToolFacePatches = 16;
+
+/// What face_tool_shares keeps between exchanges, as ToolCellCache does for the sub-cell
+/// samples: per tool, the patches of each face its surface crosses (keyed by the face,
+/// the cell's global index times 3 plus the axis), each with the slack by which it was
+/// farther from the surface than half its diagonal when last measured. While the tool has
+/// moved less than that slack, the patch is wholly in or out as it was and is not measured
+/// again (the same bits). A face the surface no longer crosses gives its patches back. A
+/// servo-held tool is measured every time. The cache empties itself when the tools change.
+struct FaceShareCache {
+  using Patches = std::array<ToolCellCache::Measured, kToolFacePatches>;
+  std::vector<double> max_speed;                                ///< per tool, as the entries were measured
+  std::vector<std::unordered_map<std::size_t, Patches>> faces;  ///< [tool]: face -> its patches
+  std::size_t patches_measured = 0;                             ///< patches sampled (for tests)
+  std::size_t patches_kept = 0;                                 ///< patches whose part the cache gave
+};
+
 /// Tool fraction at which a cell is closed: impermeable, no source of its own.
 inline constexpr double kToolSeal = 0.1;
 /// Openness of a cell with tool fraction f: 1 - smoothstep(f / kToolSeal).
@@ -149,9 +168,12 @@ ToolCells tool_cells(const FluidGridSpec& grid, const CellWindow& own, std::span
 /// its open part only (doc/pore_water.md "The faces a tool covers"). A face between two
 /// cells that `tc` found both wholly out of the tools, or both wholly in, is 0 or 1
 /// without being measured; the lower face of a closed axis's first cell is measured
-/// unless its cell is wholly in or out.
+/// unless its cell is wholly in or out. A `cache` (kept by the caller from one exchange to
+/// the next) skips the patches no tool can have reached since; the result is the same to
+/// the bit.
 std::array<std::vector<double>, 3> face_tool_shares(const FluidGridSpec& grid, const CellWindow& own,
-                                                    std::span<const ToolShape> tools, const ToolCells& tc);
+                                                    std::span<const ToolShape> tools, const ToolCells& tc,
+                                                    FaceShareCache* cache = nullptr);
 /// The grains' own strain over the interval in cell (i, j, k) (global indices, within
 /// one ring of the owned cells): the volume fraction of water they draw in, q T.
 using GrainStrain = std::function<double(int i, int j, int k)>;
