@@ -158,6 +158,17 @@ double cell_openness(double f) {
 
 namespace {
 
+/// Calls `empty(t)` for each tool whose entries no longer apply: all of them unless `same`,
+/// else those whose speed bound changed since they were measured (kept in `max_speed`).
+template <class Empty>
+void follow_tools(std::vector<double>& max_speed, std::span<const ToolShape> tools, bool same, Empty empty) {
+  max_speed.resize(tools.size(), 0.0);
+  for (std::size_t t = 0; t < tools.size(); ++t) {
+    if (!same || max_speed[t] != tools[t].max_speed) empty(t);
+    max_speed[t] = tools[t].max_speed;
+  }
+}
+
 /// The cache's entries for `tools` on `window`, emptied where they no longer apply.
 void prepare_cache(ToolCellCache& cache, const CellWindow& window, std::span<const ToolShape> tools) {
   const bool same = cache.window == window && cache.cells.size() == tools.size();
@@ -165,15 +176,11 @@ void prepare_cache(ToolCellCache& cache, const CellWindow& window, std::span<con
   cache.cells.resize(tools.size());
   cache.samples.resize(tools.size());
   cache.free_blocks.resize(tools.size());
-  cache.max_speed.resize(tools.size(), 0.0);
-  for (std::size_t t = 0; t < tools.size(); ++t) {
-    if (!same || cache.max_speed[t] != tools[t].max_speed) {
-      cache.cells[t].assign(window.size(), {});
-      cache.samples[t].clear();
-      cache.free_blocks[t].clear();
-    }
-    cache.max_speed[t] = tools[t].max_speed;
-  }
+  follow_tools(cache.max_speed, tools, same, [&](std::size_t t) {
+    cache.cells[t].assign(window.size(), {});
+    cache.samples[t].clear();
+    cache.free_blocks[t].clear();
+  });
 }
 
 /// The sub-cell samples of a cell of tool t near its surface: a block on first use,
@@ -324,32 +331,25 @@ std::array<std::vector<double>, 3> face_tool_shares(const FluidGridSpec& g, cons
   if (cache) {
     const bool same = cache->faces.size() == tools.size();
     cache->faces.resize(tools.size());
-    cache->max_speed.resize(tools.size(), 0.0);
-    for (std::size_t t = 0; t < tools.size(); ++t) {
-      if (!same || cache->max_speed[t] != tools[t].max_speed) cache->faces[t].clear();
-      cache->max_speed[t] = tools[t].max_speed;
-    }
+    follow_tools(cache->max_speed, tools, same, [&](std::size_t t) { cache->faces[t].clear(); });
+    ++cache->exchanges;
   }
   const double step_width = step_width_of(g.spacing);
-  // The faces each tool's surface crosses now: the cache keeps these alone.
-  std::vector<std::unordered_map<std::size_t, FaceShareCache::Patches>> crossed(cache ? tools.size() : 0);
   // One face's share of tool t: 0 or 1 beyond the face's reach, else the patches, the
   // cache's where the tool cannot have reached them since.
-  auto tool_share = [&](std::size_t t, const std::array<int, 3>& cell, const Vec3& centre, int axis) {
+  auto tool_share = [&](std::size_t t, std::size_t key, const Vec3& face_centre, const Vec3& extent,
+                        int axis) {
     const ToolShape& tool = tools[t];
-    const auto [face_centre, extent] = lower_face(centre, g.spacing, axis);
     Vec3 normal;
     const double d_centre = tool.distance(face_centre, normal);
     const double reach = face_reach(extent);
-    const bool cached = cache && tool.prescribed;
-    const std::size_t key = cached ? face_key(cell, g.cells, axis) : 0;
     if (d_centre >= reach) return 0.0;
     if (d_centre <= -reach) return 1.0;
     PatchMemo memo;
-    if (cached) {
-      FaceShareCache::Patches& patches = crossed[t][key];
-      if (const auto it = cache->faces[t].find(key); it != cache->faces[t].end()) patches = it->second;
-      memo = {patches.data(), &cache->patches_kept, &cache->patches_measured, tool.time, tool.max_speed};
+    if (cache && tool.prescribed) {
+      FaceShareCache::Face& face = cache->faces[t][key];
+      face.exchange = cache->exchanges;
+      memo = {face.patches.data(), &cache->patches_kept, &cache->patches_measured, tool.time, tool.max_speed};
     }
     return patched_share(tool.distance, face_centre, extent, axis, step_width, memo);
   };
@@ -369,13 +369,17 @@ std::array<std::vector<double>, 3> face_tool_shares(const FluidGridSpec& g, cons
             share[static_cast<std::size_t>(d)][o] = x.f[e];
             continue;
           }
+          const auto [face_centre, extent] = lower_face(centre, g.spacing, d);
+          const std::size_t key = face_key(cell, g.cells, d);
           double sum = 0.0;
-          for (std::size_t t = 0; t < tools.size(); ++t) sum += tool_share(t, cell, centre, d);
+          for (std::size_t t = 0; t < tools.size(); ++t) sum += tool_share(t, key, face_centre, extent, d);
           share[static_cast<std::size_t>(d)][o] = std::min(sum, 1.0);
         }
       }
+  // The cache keeps the faces a surface crosses now alone.
   if (cache)
-    for (std::size_t t = 0; t < tools.size(); ++t) cache->faces[t].swap(crossed[t]);
+    for (auto& faces : cache->faces)
+      std::erase_if(faces, [&](const auto& entry) { return entry.second.exchange != cache->exchanges; });
   return share;
 }
 

@@ -128,11 +128,16 @@ inline constexpr std::size_t kToolFacePatches = 16;
 /// again (the same bits). A face the surface no longer crosses gives its patches back. A
 /// servo-held tool is measured every time. The cache empties itself when the tools change.
 struct FaceShareCache {
-  using Patches = std::array<ToolCellCache::Measured, kToolFacePatches>;
-  std::vector<double> max_speed;                                ///< per tool, as the entries were measured
-  std::vector<std::unordered_map<std::size_t, Patches>> faces;  ///< [tool]: face -> its patches
-  std::size_t patches_measured = 0;                             ///< patches sampled (for tests)
-  std::size_t patches_kept = 0;                                 ///< patches whose part the cache gave
+  /// A crossed face's patches, and the exchange that last found the surface crossing it.
+  struct Face {
+    std::array<ToolCellCache::Measured, kToolFacePatches> patches;
+    std::size_t exchange = 0;
+  };
+  std::vector<double> max_speed;                             ///< per tool, as the entries were measured
+  std::vector<std::unordered_map<std::size_t, Face>> faces;  ///< [tool]: face -> its patches
+  std::size_t exchanges = 0;                                 ///< calls so far
+  std::size_t patches_measured = 0;                          ///< patches sampled (for tests)
+  std::size_t patches_kept = 0;                              ///< patches whose part the cache gave
 };
 
 /// Tool fraction at which a cell is closed: impermeable, no source of its own.
