@@ -10,6 +10,7 @@
 #include "kerf/core/error.hpp"
 #include "kerf/core/loaded_libraries.hpp"
 #include "kerf/core/log.hpp"
+#include "kerf/core/number_text.hpp"
 #include "kerf/core/version.hpp"
 #include "kerf/coupling/oscillation_watch.hpp"
 #include "kerf/io/checkpoint.hpp"
@@ -19,6 +20,7 @@
 #include "kerf/setup/clump_setup.hpp"
 #include "kerf/setup/deck_schema.hpp"
 #include "kerf/setup/fluid_setup.hpp"
+#include "kerf/setup/particle_hold.hpp"
 #include "run_output.hpp"
 #include "sample_preparation.hpp"
 #include "tool_wear.hpp"
@@ -121,6 +123,26 @@ void initial_particles(const Deck& deck, Simulation& sim, const std::filesystem:
   save_bed(sim, bed, settings);
   const Vec3 v0 = part.vec3("velocity");
   for (std::size_t i = 0; i < sim.particles.n_owned(); ++i) sim.particles.v[i] = v0;
+}
+
+std::string vec_text(const Vec3& v) {
+  return "[" + number_text(v[0], 6) + ", " + number_text(v[1], 6) + ", " + number_text(v[2], 6) + "]";
+}
+
+/// particles.hold: InputError for a box that holds no grain (the deck meant to clamp the bed).
+void hold_deck_particles(const std::vector<HoldBox>& boxes, Simulation& sim) {
+  if (boxes.empty()) return;
+  const std::vector<std::int64_t> held = hold_particles(boxes, sim.particles, sim.comm);
+  std::int64_t total = 0;
+  for (std::size_t k = 0; k < held.size(); ++k) {
+    const std::string key = "particles.hold[" + std::to_string(k) + "]";
+    if (held[k] == 0)
+      throw InputError(key, "holds no particle: no grain's centre lies between lo " + vec_text(boxes[k].lo) +
+                                " and hi " + vec_text(boxes[k].hi));
+    total += held[k];
+  }
+  log::info("particles: " + std::to_string(total) + " of " + std::to_string(sim.n_global) +
+            " held in place (particles.hold)");
 }
 
 void report_start(const Simulation& sim, Engine& engine, bool resumed) {
@@ -344,6 +366,12 @@ int run_command(const RunOptions& opts) {
       sim.bonds.initial = meta.bonds_initial;
       for (std::size_t k = 0; k < sim.bonds.regions.size(); ++k)
         sim.bonds.regions[k].initial = meta.region_bonds_initial[k];
+      // Checkpoints before 2026-12-24 carry no break counts: RunOutput counts cracks.csv's rows.
+      const bool counted =
+          meta.bonds_broken >= 0 && meta.region_bonds_broken.size() == sim.bonds.regions.size();
+      sim.bonds.broken = counted ? meta.bonds_broken : -1;
+      for (std::size_t k = 0; k < sim.bonds.regions.size(); ++k)
+        sim.bonds.regions[k].broken = counted ? meta.region_bonds_broken[k] : 0;
     }
     if (meta.servo_state.size() != sim.servos.size() * ServoWall::kStateSize)
       throw InputError("walls", "the checkpoint " + restart.string() + " holds the state of " +
@@ -362,7 +390,11 @@ int run_command(const RunOptions& opts) {
     log::info("restart: " + restart.string() + " (step " + std::to_string(meta.step) + ", written on " +
               std::to_string(meta.ranks) + " rank(s))");
   } else {
+    const std::vector<HoldBox> hold = read_hold_boxes(deck);
+    if (!hold.empty() && clumps_requested(deck))
+      throw InputError("particles.hold", "held grains with particles.clump are not supported: hold spheres");
     initial_particles(deck, sim, out);
+    hold_deck_particles(hold, sim);
     configure_bonds(deck, sim);
     make_clumps(deck, sim);
     finalize_particle_dependent(deck, sim);

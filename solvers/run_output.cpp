@@ -28,6 +28,15 @@ RunOutput::RunOutput(Simulation& sim, Engine& engine, const std::filesystem::pat
       started_(std::chrono::steady_clock::now()) {
   if (sim.bonds.model.enabled) {
     if (resume_step >= 0 && sim.comm.root()) load_crack_log(resume_step);
+    if (sim.bonds.broken < 0) {
+      std::vector<std::int64_t> n{static_cast<std::int64_t>(crack_log_.size())};
+      sim.comm.broadcast(n);
+      sim.bonds.broken = n[0];
+      if (!sim.bonds.regions.empty())
+        log::warn("the checkpoint holds no break counts (written before 2026-12-24): damage counts the " +
+                  std::to_string(n[0]) + " breaks of cracks.csv, damage_<region> only the breaks from step " +
+                  std::to_string(resume_step) + " on");
+    }
     cracks_ = SeriesWriter(out / "cracks.csv", {"step", "time", "x", "y", "z", "mode", "a", "b", "set"},
                            resume_step, sim.comm.root());
   }
@@ -65,7 +74,7 @@ std::vector<std::string> RunOutput::series_columns() const {
   if (sim_.fluid.mode == FluidMode::Darcy)
     for (const char* a : {"pore_p_min", "pore_p_max", "cavitated_volume", "fluid_iterations"}) c.push_back(a);
   if (sim_.bonds.model.enabled) {
-    for (const char* a : {"bonds", "bonds_broken", "damage"}) c.push_back(a);
+    for (const char* a : {"bonds", "bonds_broken", "bonds_removed", "damage"}) c.push_back(a);
     for (const DamageRegion& r : sim_.bonds.regions) c.push_back("damage_" + r.name);
   }
   return c;
@@ -164,16 +173,16 @@ void RunOutput::write_series_row() {
     row.push_back(static_cast<double>(st.iterations));
   }
   if (bonds.model.enabled) {
-    auto damage = [](double now, std::int64_t initial) {
-      return initial > 0 ? 1.0 - now / static_cast<double>(initial) : 0.0;
+    write_cracks();  // counts this row's breaks
+    auto damage = [](std::int64_t broken, std::int64_t initial) {
+      return initial > 0 ? static_cast<double>(broken) / static_cast<double>(initial) : 0.0;
     };
     const double now = std::round(buf[bond_at]);
     row.push_back(now);
-    row.push_back(static_cast<double>(bonds.initial) - now);
-    row.push_back(damage(now, bonds.initial));
-    for (std::size_t k = 0; k < bonds.regions.size(); ++k)
-      row.push_back(damage(std::round(buf[bond_at + 1 + k]), bonds.regions[k].initial));
-    write_cracks();
+    row.push_back(static_cast<double>(bonds.broken));
+    row.push_back(static_cast<double>(bonds.initial - bonds.broken) - now);
+    row.push_back(damage(bonds.broken, bonds.initial));
+    for (const DamageRegion& r : bonds.regions) row.push_back(damage(r.broken, r.initial));
   }
   series_.write_row(row);
   if (sim_.comm.root()) rows_.push_back(row);
@@ -198,23 +207,32 @@ CrackEvent crack_from_row(const std::vector<double>& r) {
 }  // namespace
 
 void RunOutput::write_cracks() {
-  constexpr std::size_t kFields = 9;
+  // cracks.csv's nine columns, then the bond's damage regions (a mask a double holds exactly).
+  constexpr std::size_t kColumns = 9, kFields = kColumns + 1;
   std::vector<double> mine;
   for (const CrackEvent& e : sim_.bonds.events)
-    mine.insert(mine.end(),
-                {static_cast<double>(e.step), e.time, e.x.x(), e.x.y(), e.x.z(), static_cast<double>(e.mode),
-                 static_cast<double>(e.a), static_cast<double>(e.b), static_cast<double>(e.set)});
+    mine.insert(mine.end(), {static_cast<double>(e.step), e.time, e.x.x(), e.x.y(), e.x.z(),
+                             static_cast<double>(e.mode), static_cast<double>(e.a), static_cast<double>(e.b),
+                             static_cast<double>(e.set), static_cast<double>(e.regions)});
   sim_.bonds.events.clear();
   std::vector<std::byte> bytes(mine.size() * sizeof(double));
   std::memcpy(bytes.data(), mine.data(), bytes.size());
   const std::vector<std::byte> all = sim_.comm.all_gather(bytes);
-  if (!sim_.comm.root()) return;
   std::vector<double> values(all.size() / sizeof(double));
   std::memcpy(values.data(), all.data(), values.size() * sizeof(double));
+  // Every rank counts every break, so all agree on the damage columns.
+  BondRun& b = sim_.bonds;
+  for (std::size_t k = 0; k + kFields <= values.size(); k += kFields) {
+    ++b.broken;
+    const auto mask = static_cast<std::uint64_t>(values[k + kColumns]);
+    for (std::size_t r = 0; r < b.regions.size(); ++r)
+      if (mask & (std::uint64_t{1} << r)) ++b.regions[r].broken;
+  }
+  if (!sim_.comm.root()) return;
   std::vector<std::vector<double>> rows;
   for (std::size_t k = 0; k + kFields <= values.size(); k += kFields)
     rows.emplace_back(values.begin() + static_cast<std::ptrdiff_t>(k),
-                      values.begin() + static_cast<std::ptrdiff_t>(k + kFields));
+                      values.begin() + static_cast<std::ptrdiff_t>(k + kColumns));
   // (step, a, b) is unique: the order of the ranks' parts does not matter.
   std::sort(rows.begin(), rows.end(), [](const auto& x, const auto& y) {
     return std::tie(x[0], x[6], x[7]) < std::tie(y[0], y[6], y[7]);
@@ -345,7 +363,11 @@ void RunOutput::write_checkpoint_now(const std::filesystem::path& file) {
     write_cracks();
     cracks_.flush();
     meta.bonds_initial = sim_.bonds.initial;
-    for (const DamageRegion& r : sim_.bonds.regions) meta.region_bonds_initial.push_back(r.initial);
+    meta.bonds_broken = sim_.bonds.broken;
+    for (const DamageRegion& r : sim_.bonds.regions) {
+      meta.region_bonds_initial.push_back(r.initial);
+      meta.region_bonds_broken.push_back(r.broken);
+    }
   }
   if (sim_.comm.root()) std::filesystem::create_directories(file.parent_path());
   sim_.comm.barrier();

@@ -37,6 +37,7 @@ kerf_add_module(io
 kerf_add_module(setup
   SOURCES setup/deck_schema.cpp setup/build_simulation.cpp setup/particle_input.cpp
           setup/sample_generator.cpp setup/fluid_setup.cpp setup/bond_setup.cpp setup/clump_setup.cpp
+          setup/particle_hold.cpp
           setup/servo_setup.cpp
   DEPENDS kerf_geometry kerf_neighbor kerf_parallel kerf_io kerf_coupling)
 vtk_module_autoinit(TARGETS kerf_io MODULES ${VTK_LIBRARIES})

@@ -84,7 +84,7 @@ def analyse(folder):
     return dict(rake=tool["back_rake"], depth=depth, area=area, fc=fc[win].mean(), fn=fn[win].mean(),
                 fc_se=stderr(fc), fn_se=stderr(fn),
                 es_work=es_work, tip_x=tip_x, fc_series=fc, x_end=x_end,
-                bonds_broken=int(rows[-1]["bonds_broken"]), bonds=int(rows[-1]["bonds"]) + int(rows[-1]["bonds_broken"]))
+                bonds_broken=int(rows[-1]["bonds_broken"]), bonds=int(rows[-1]["bonds"]) + int(rows[-1]["bonds_broken"]) + int(rows[-1].get("bonds_removed", 0)))
 
 
 def main():

@@ -149,7 +149,7 @@ def summarise(folder, spec, start_dx):
            "fx_per_area": float(fx[second].mean() / (PERIOD * d)),
            "specific_energy": work / (PERIOD * d * travel),
            "cracks_per_mm": float((broken[second][-1] - broken[second][0]) / (1e3 * (dx[second][-1] - dx[second][0]))),
-           "bonds": int(rows[0]["bonds"]) + int(rows[0]["bonds_broken"]),
+           "bonds": int(rows[0]["bonds"]) + int(rows[0]["bonds_broken"]) + int(rows[0].get("bonds_removed", 0)),
            "cut_length": [float(v) for v in dx[cut]], "cracks": [float(v) for v in broken[cut]]}
     if "pore_p_min" in rows[0]:
         out["pore_p_min"] = min(float(r["pore_p_min"]) for r in rows)

@@ -56,7 +56,7 @@ def analyse(folder):
     es = (work[k1] - work[k0]) / (width * depth * feed * (t[k1] - t[k0]))
     return dict(depth=depth, feed=feed, rate=rate, fh=fh[win].mean(), fv=fv[win].mean(), es=es,
                 h_eq=feed * depth / v_tip, f_tip=es * width * depth * STUDY["feed"] / v_tip, t=t, fh_s=fh, fv_s=fv,
-                broken=int(rows[-1]["bonds_broken"]), bonds=int(rows[-1]["bonds"]) + int(rows[-1]["bonds_broken"]),
+                broken=int(rows[-1]["bonds_broken"]), bonds=int(rows[-1]["bonds"]) + int(rows[-1]["bonds_broken"]) + int(rows[-1].get("bonds_removed", 0)),
                 pass_time=2 * math.pi / rate / max(saw["segments"], 1))
 
 

@@ -213,6 +213,7 @@ void step_bond_lanes(const PairLanes<kBondLanes>& g, BondLanes<kBondLanes>& q, i
         ev.a = p.gid[i];
         ev.b = p.gid[j];
         ev.set = q.set[l];
+        ev.regions = static_cast<std::uint64_t>(h[BondSlot::kRegions]);
         s.events->push_back(ev);
         ++s.counts.broken;
       }

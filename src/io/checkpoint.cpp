@@ -412,6 +412,11 @@ void write_meta(const H5File& f, const CheckpointMeta& meta, int pair_stride, in
     for (std::size_t k = 0; k < meta.region_bonds_initial.size(); ++k)
       write_attribute(f, ("bonds_initial_region_" + std::to_string(k)).c_str(), meta.region_bonds_initial[k]);
   }
+  if (meta.bonds_broken >= 0) {
+    write_attribute(f, "bonds_broken", meta.bonds_broken);
+    for (std::size_t k = 0; k < meta.region_bonds_broken.size(); ++k)
+      write_attribute(f, ("bonds_broken_region_" + std::to_string(k)).c_str(), meta.region_bonds_broken[k]);
+  }
   if (!meta.servo_state.empty()) write_attribute(f, "servo_state", meta.servo_state);
   for (std::size_t k = 0; k < meta.surface_work.size(); ++k)
     write_attribute(f, ("surface_work_" + std::to_string(k)).c_str(), meta.surface_work[k]);
@@ -444,6 +449,14 @@ CheckpointMeta read_meta(const H5File& f) {
       const std::string name = "bonds_initial_region_" + std::to_string(k);
       if (H5Aexists(f.file.get(), name.c_str()) <= 0) break;
       meta.region_bonds_initial.push_back(read_attribute<std::int64_t>(f, name.c_str()));
+    }
+  }
+  if (H5Aexists(f.file.get(), "bonds_broken") > 0) {
+    meta.bonds_broken = read_attribute<std::int64_t>(f, "bonds_broken");
+    for (std::size_t k = 0;; ++k) {
+      const std::string name = "bonds_broken_region_" + std::to_string(k);
+      if (H5Aexists(f.file.get(), name.c_str()) <= 0) break;
+      meta.region_bonds_broken.push_back(read_attribute<std::int64_t>(f, name.c_str()));
     }
   }
   if (H5Aexists(f.file.get(), "servo_state") > 0)

@@ -186,6 +186,15 @@ void declare_particles(Section& root) {
       .doc_("CSV with header x,y,z,radius (one sphere per line) or a kerf HDF5 bed/checkpoint");
   p.param("material", Type::String).required_().doc_("material name of the particles");
   p.param("velocity", Type::Vec3).unit_("m/s").default_("[0, 0, 0]").doc_("initial velocity");
+  Section& hold = p.list("hold",
+                         "Boxes whose grains are held in place for the whole run, from its start (a clamp, "
+                         "as a cutting rig holds its rock sample): they bond and touch like the others but "
+                         "never move (doc/physics.md \"Held grains\"). Not with particles.clump.");
+  hold.param("lo", Type::Vec3)
+      .unit_("m")
+      .required_()
+      .doc_("lower corner (a grain is held if its centre is inside)");
+  hold.param("hi", Type::Vec3).unit_("m").required_().doc_("upper corner");
   // Required when source is generate: checked by the sample preparation, not here.
   Section& g = p.record("generate", "Sample preparation (source: generate).");
   g.param("method", Type::Choice)

@@ -30,7 +30,8 @@ kerf_case_smoke(clay_blade_cohesive clay_blade/cohesive.yaml "blade_fx blade_fz"
 # The small bed's mean grain is a few um above the case's 2.5 mm, so its 5 mm cells would
 # be just under the 2-diameter minimum: the wet smoke takes 6 mm cells.
 set(SMOKE_ROCK --set particles.generate.region_hi=[0.02,0.01,0.012] --set particles.generate.settle_time=0.005
-    --set time.duration=0 --set time.steps=300 --set output.series_interval=50)
+    --set time.duration=0 --set time.steps=300 --set output.series_interval=50
+    --set "particles.hold=[{lo: [-1, -1, -1], hi: [1, 1, 0.0025]}]")
 kerf_case_smoke(rock_linear_cut_dry rock_linear_cut/case.yaml "blade_fx blade_fz bonds damage" ${SMOKE_ROCK}
     --set fluid.mode=off)
 kerf_case_smoke(rock_linear_cut_2000m rock_linear_cut/case.yaml "blade_fx blade_water_fx pore_p_min damage"

@@ -67,3 +67,14 @@ if(KERF_REFERENCE_BLAS)
     ENVIRONMENT "${KERF_TEST_ENV}" PASS_REGULAR_EXPRESSION "BLAS +${reference_blas_dir}/libblas"
     FAIL_REGULAR_EXPRESSION "openblas")
 endif()
+
+# particles.hold: held grains never move, and a bond that leaves the domain with its
+# grains is removed, not broken (damage counts breaks), on 1 and 2 ranks.
+foreach(np 1 2)
+  add_test(NAME held_cube_np${np}
+    COMMAND bash -c "rm -rf '${WORK}/held_cube_np${np}' && ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np} \
+$<TARGET_FILE:kerf> run '${CMAKE_CURRENT_SOURCE_DIR}/hold/held_cube.yaml' --out '${WORK}/held_cube_np${np}' -q && \
+${KERF_PY} '${SUPPORT}/held_cube_check.py' '${WORK}/held_cube_np${np}'")
+  set_tests_properties(held_cube_np${np} PROPERTIES LABELS "regression;mpi" TIMEOUT 60 PROCESSORS ${np}
+    ENVIRONMENT "${KERF_TEST_ENV}")
+endforeach()

@@ -33,6 +33,7 @@ struct CrackEvent {
   BondFailure mode = BondFailure::None;
   std::int64_t a = -1, b = -1;  ///< gids, a < b
   int set = 0;                  ///< 0 intact rock, k joint set k-1
+  std::uint64_t regions = 0;    ///< bit k: the bond was made in damage region k
 };
 
 struct BondCounts {

@@ -41,6 +41,10 @@ struct CheckpointMeta {
   /// Bonds made at installation, in all and per damage region (absent: -1 and empty).
   std::int64_t bonds_initial = -1;
   std::vector<std::int64_t> region_bonds_initial;
+  /// Bonds broken so far, in all and per damage region (absent: -1 and empty; written
+  /// since 2026-12-24).
+  std::int64_t bonds_broken = -1;
+  std::vector<std::int64_t> region_bonds_broken;
   /// Servo walls' state (pose, velocity, pose at the last list build, speed bias: 10 doubles each;
   /// attribute servo_state, absent without servo walls).
   std::vector<double> servo_state;

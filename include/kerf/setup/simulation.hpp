@@ -90,6 +90,7 @@ struct DamageRegion {
   std::string name;
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
   std::int64_t initial = 0;  ///< bonds with their centre inside at installation
+  std::int64_t broken = 0;   ///< of those, broken so far (all ranks)
 };
 
 /// Bonds of a run: the model, where their state sits in a pair's history line, the counts
@@ -99,6 +100,9 @@ struct BondRun {
   std::vector<double> set_friction;  ///< model.set_friction(): empty without joint friction
   bool install_pending = false;      ///< make the bonds at the start (not on restart)
   std::int64_t initial = 0;          ///< bonds made at installation (all ranks)
+  /// Bonds broken so far (all ranks), counted from the breaks written to cracks.csv: a
+  /// bond that leaves the domain with its grains is not broken (damage counts breaks).
+  std::int64_t broken = 0;
   std::vector<DamageRegion> regions;
   double local_bonds = 0.0;        ///< this rank's intact bonds after the last step
   std::vector<CrackEvent> events;  ///< breaks recorded on this rank, not yet written
