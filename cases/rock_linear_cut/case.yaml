@@ -7,6 +7,7 @@
 # Depth: --set fluid.water_depth=2000 (default 0). Dry: --set fluid.mode=off.
 # Finer (the calibrated 1 mm grains, about 16x the grains and 2.5x the steps):
 #   --set particles.generate.radius_min=0.45e-3 --set particles.generate.radius_max=0.55e-3
+# The bottom and back layers are held (particles.hold), as a rig clamps its sample.
 # See README.md.
 name: rock_linear_cut
 include: ../materials/sandstone_alvarez_grima.yaml   # materials.rock and bonds
@@ -37,6 +38,9 @@ particles:
     seed: 3
     settle_time: 0.05
     youngs_modulus: 1.0e8      # packed as a soft granular bed, then bonded (doc/physics.md "Sample preparation")
+  hold:                        # the rig's clamp: the grains of the bottom and back layers never move (README.md)
+    - {lo: [-1, -1, -1], hi: [1, 1, 0.0025]}
+    - {lo: [0.0575, -1, -1], hi: [1, 1, 1]}
 walls:
   - {type: plane, name: floor, point: [0, 0, 0], normal: [0, 0, 1], material: steel}
   - {type: plane, name: end, point: [0.06, 0, 0], normal: [-1, 0, 0], material: steel}

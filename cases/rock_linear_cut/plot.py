@@ -66,7 +66,7 @@ def main():
         second = dx > half
         line = (f"{label:12s} travel {dx[-1] * 1e3:.1f} mm; second half: -Fx {fh[second].mean():.0f} N, "
                 f"Fz {fz[second].mean():.0f} N (up); damage {dmg[-1]:.4f} ({rows[-1]['bonds_broken']} of "
-                f"{int(rows[-1]['bonds']) + int(rows[-1]['bonds_broken'])} bonds)")
+                f"{int(rows[-1]['bonds']) + int(rows[-1]['bonds_broken']) + int(rows[-1].get('bonds_removed', 0))} bonds)")
         if "blade_water_fx" in rows[0]:
             water = -np.array([float(r["blade_water_fx"]) for r in rows])
             line += (f"; pore water's part of -Fx {water[second].mean():.0f} N; lowest pore pressure "
