@@ -600,6 +600,11 @@ void Engine::accumulate_surface_sums() {
     sums_.force[k] += sim_.surfaces[k]->step_force;
     sums_.torque[k] += sim_.surfaces[k]->step_torque;
   }
+  if (sim_.held > 0) {
+    const ParticleStore& p = sim_.particles;
+    for (std::size_t i = 0; i < p.n_owned(); ++i)
+      if (p.flags[i] & kFlagFixed) sums_.held += p.f[i];
+  }
   ++sums_.steps;
 }
 

@@ -54,6 +54,7 @@ class Engine {
   /// rank's share), for time-averaged output.
   struct SurfaceSums {
     std::vector<Vec3> force, torque;
+    Vec3 held = Vec3::Zero();  ///< force on this rank's held grains (sim.held > 0)
     std::int64_t steps = 0;
   };
   SurfaceSums take_surface_sums();

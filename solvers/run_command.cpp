@@ -143,6 +143,7 @@ void hold_deck_particles(const std::vector<HoldBox>& boxes, Simulation& sim) {
   }
   log::info("particles: " + std::to_string(total) + " of " + std::to_string(sim.n_global) +
             " held in place (particles.hold)");
+  sim.held = count_held(sim.particles, sim.comm);
 }
 
 void report_start(const Simulation& sim, Engine& engine, bool resumed) {
@@ -354,6 +355,7 @@ int run_command(const RunOptions& opts) {
     sim.next_gid = meta.next_gid;
     sim.removed = meta.removed;
     sim.rebuilds = meta.rebuilds;
+    sim.held = count_held(sim.particles, comm);
     sim.n_global = meta.n_particles;
     // Checkpoints from before the work column carry none: it starts from 0 there.
     if (meta.surface_work.size() == sim.surfaces.size()) sim.surface_work = meta.surface_work;

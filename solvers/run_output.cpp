@@ -71,6 +71,8 @@ std::vector<std::string> RunOutput::series_columns() const {
     if (s->wear() != nullptr)
       for (const char* a : {"_wear_volume", "_wear_depth_max", "_wear_flat_area"}) c.push_back(n + a);
   }
+  if (sim_.held > 0)
+    for (const char* a : {"held_fx", "held_fy", "held_fz"}) c.push_back(a);
   if (sim_.fluid.mode == FluidMode::Darcy)
     for (const char* a : {"pore_p_min", "pore_p_max", "cavitated_volume", "fluid_iterations"}) c.push_back(a);
   if (sim_.bonds.model.enabled) {
@@ -102,6 +104,11 @@ void RunOutput::write_series_row() {
   if (bonds.model.enabled) {
     const std::vector<double> counts = count_bonds(p, sim_.pair_list, bonds.regions.size());
     buf.insert(buf.end(), counts.begin(), counts.end());
+  }
+  const std::size_t held_at = buf.size();
+  if (sim_.held > 0) {
+    const Vec3 h = sums.steps > 0 ? Vec3(sums.held / static_cast<double>(sums.steps)) : Vec3::Zero();
+    for (int d = 0; d < 3; ++d) buf.push_back(h[d]);
   }
   sim_.comm.sum_in_place(buf);
   double overlap =
@@ -162,6 +169,8 @@ void RunOutput::write_series_row() {
       row.insert(row.end(), {m.total, m.depth_max, m.flat_area});
     }
   }
+  if (sim_.held > 0)
+    for (int d = 0; d < 3; ++d) row.push_back(buf[held_at + static_cast<std::size_t>(d)]);
   if (darcy) {
     const CouplingStats& st = sim_.fluid.coupling->stats();
     const bool solved = st.exchanges > 0;

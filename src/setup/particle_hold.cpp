@@ -36,4 +36,11 @@ std::vector<std::int64_t> hold_particles(const std::vector<HoldBox>& boxes, Part
   return held;
 }
 
+std::int64_t count_held(const ParticleStore& p, const Comm& comm) {
+  std::int64_t n = 0;
+  for (std::size_t i = 0; i < p.n_owned(); ++i)
+    if (p.flags[i] & kFlagFixed) ++n;
+  return comm.sum(n);
+}
+
 }  // namespace kerf

@@ -68,9 +68,16 @@ if(KERF_REFERENCE_BLAS)
     FAIL_REGULAR_EXPRESSION "openblas")
 endif()
 
-# particles.hold: held grains never move, and a bond that leaves the domain with its
-# grains is removed, not broken (damage counts breaks), on 1 and 2 ranks.
+# particles.hold: held grains never move, a bond that leaves the domain with its grains is
+# removed, not broken (damage counts breaks), and held_f is the load the held grains carry;
+# on 1 and 2 ranks.
 foreach(np 1 2)
+  add_test(NAME held_column_np${np}
+    COMMAND bash -c "rm -rf '${WORK}/held_column_np${np}' && ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np} \
+$<TARGET_FILE:kerf> run '${CMAKE_CURRENT_SOURCE_DIR}/hold/held_column.yaml' --out '${WORK}/held_column_np${np}' -q && \
+${KERF_PY} '${SUPPORT}/held_cube_check.py' '${WORK}/held_column_np${np}' weight")
+  set_tests_properties(held_column_np${np} PROPERTIES LABELS "regression;mpi" TIMEOUT 60 PROCESSORS ${np}
+    ENVIRONMENT "${KERF_TEST_ENV}")
   add_test(NAME held_cube_np${np}
     COMMAND bash -c "rm -rf '${WORK}/held_cube_np${np}' && ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np} \
 $<TARGET_FILE:kerf> run '${CMAKE_CURRENT_SOURCE_DIR}/hold/held_cube.yaml' --out '${WORK}/held_cube_np${np}' -q && \

@@ -25,4 +25,7 @@ std::vector<HoldBox> read_hold_boxes(const Deck& deck);
 std::vector<std::int64_t> hold_particles(const std::vector<HoldBox>& boxes, ParticleStore& p,
                                          const Comm& comm);
 
+/// Particles flagged kFlagFixed, over all ranks (collective).
+std::int64_t count_held(const ParticleStore& p, const Comm& comm);
+
 }  // namespace kerf

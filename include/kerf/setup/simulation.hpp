@@ -154,6 +154,7 @@ struct Simulation {
   std::int64_t next_gid = 0;  ///< next unused global id
   std::int64_t n_global = 0;  ///< particles in the run now
   std::int64_t removed = 0;   ///< particles that left the domain
+  std::int64_t held = 0;      ///< particles held in place (particles.hold), all ranks
   std::int64_t rebuilds = 0;
   /// Work each surface has done on the particles since t = 0 [J] (series.csv, checkpoints).
   std::vector<double> surface_work;
