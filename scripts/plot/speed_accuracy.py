@@ -63,7 +63,7 @@ PROBES = [
 
 
 # rock_linear_cut: the case's bed and deck, 16 mm of travel. Its defaults: dt 0.25 of the
-# bond time (stable limit 0.4), coupling every 10 steps (limit about 235), 5 mm cells
+# bond time (stable limit 0.4), coupling every 10 steps (limit 40), 5 mm cells
 # (2 grain diameters, the least allowed).
 ROCK_LADDER = [
     ("reference: dt 0.15, coupling 1, cells 5 mm", {"time.dt_fraction": 0.15, "fluid.coupling_interval": 1}, "fine"),
