@@ -366,6 +366,27 @@ std::string read_string_attribute(const H5File& f, const char* name) {
   return value.substr(0, value.find('\0'));
 }
 
+/// A bond count `name` and its damage regions' `name_region_<k>` (total < 0: none written).
+void write_region_counts(const H5File& f, const std::string& name, std::int64_t total,
+                         const std::vector<std::int64_t>& regions) {
+  if (total < 0) return;
+  write_attribute(f, name.c_str(), total);
+  for (std::size_t k = 0; k < regions.size(); ++k)
+    write_attribute(f, (name + "_region_" + std::to_string(k)).c_str(), regions[k]);
+}
+
+/// The counts write_region_counts wrote (absent: total stays -1, regions empty).
+void read_region_counts(const H5File& f, const std::string& name, std::int64_t& total,
+                        std::vector<std::int64_t>& regions) {
+  if (H5Aexists(f.file.get(), name.c_str()) <= 0) return;
+  total = read_attribute<std::int64_t>(f, name.c_str());
+  for (std::size_t k = 0;; ++k) {
+    const std::string region = name + "_region_" + std::to_string(k);
+    if (H5Aexists(f.file.get(), region.c_str()) <= 0) break;
+    regions.push_back(read_attribute<std::int64_t>(f, region.c_str()));
+  }
+}
+
 // --- meta ------------------------------------------------------------------------------------
 
 /// HDF5 needs identical attribute values on every rank, so rank 0's meta is the one written
@@ -407,16 +428,8 @@ void write_meta(const H5File& f, const CheckpointMeta& meta, int pair_stride, in
   write_attribute(f, "version", meta.version);
   write_attribute(f, "pair_history_stride", std::int32_t{pair_stride});
   write_attribute(f, "surface_history_stride", std::int32_t{surface_stride});
-  if (meta.bonds_initial >= 0) {
-    write_attribute(f, "bonds_initial", meta.bonds_initial);
-    for (std::size_t k = 0; k < meta.region_bonds_initial.size(); ++k)
-      write_attribute(f, ("bonds_initial_region_" + std::to_string(k)).c_str(), meta.region_bonds_initial[k]);
-  }
-  if (meta.bonds_broken >= 0) {
-    write_attribute(f, "bonds_broken", meta.bonds_broken);
-    for (std::size_t k = 0; k < meta.region_bonds_broken.size(); ++k)
-      write_attribute(f, ("bonds_broken_region_" + std::to_string(k)).c_str(), meta.region_bonds_broken[k]);
-  }
+  write_region_counts(f, "bonds_initial", meta.bonds_initial, meta.region_bonds_initial);
+  write_region_counts(f, "bonds_broken", meta.bonds_broken, meta.region_bonds_broken);
   if (!meta.servo_state.empty()) write_attribute(f, "servo_state", meta.servo_state);
   for (std::size_t k = 0; k < meta.surface_work.size(); ++k)
     write_attribute(f, ("surface_work_" + std::to_string(k)).c_str(), meta.surface_work[k]);
@@ -443,22 +456,8 @@ CheckpointMeta read_meta(const H5File& f) {
   meta.version = read_string_attribute(f, "version");
   meta.pair_history_stride = read_attribute<std::int32_t>(f, "pair_history_stride");
   meta.surface_history_stride = read_attribute<std::int32_t>(f, "surface_history_stride");
-  if (H5Aexists(f.file.get(), "bonds_initial") > 0) {
-    meta.bonds_initial = read_attribute<std::int64_t>(f, "bonds_initial");
-    for (std::size_t k = 0;; ++k) {
-      const std::string name = "bonds_initial_region_" + std::to_string(k);
-      if (H5Aexists(f.file.get(), name.c_str()) <= 0) break;
-      meta.region_bonds_initial.push_back(read_attribute<std::int64_t>(f, name.c_str()));
-    }
-  }
-  if (H5Aexists(f.file.get(), "bonds_broken") > 0) {
-    meta.bonds_broken = read_attribute<std::int64_t>(f, "bonds_broken");
-    for (std::size_t k = 0;; ++k) {
-      const std::string name = "bonds_broken_region_" + std::to_string(k);
-      if (H5Aexists(f.file.get(), name.c_str()) <= 0) break;
-      meta.region_bonds_broken.push_back(read_attribute<std::int64_t>(f, name.c_str()));
-    }
-  }
+  read_region_counts(f, "bonds_initial", meta.bonds_initial, meta.region_bonds_initial);
+  read_region_counts(f, "bonds_broken", meta.bonds_broken, meta.region_bonds_broken);
   if (H5Aexists(f.file.get(), "servo_state") > 0)
     meta.servo_state = read_double_array_attribute(f, "servo_state");
   for (std::size_t k = 0;; ++k) {
