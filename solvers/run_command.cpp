@@ -133,17 +133,14 @@ std::string vec_text(const Vec3& v) {
 void hold_deck_particles(const std::vector<HoldBox>& boxes, Simulation& sim) {
   if (boxes.empty()) return;
   const std::vector<std::int64_t> held = hold_particles(boxes, sim.particles, sim.comm);
-  std::int64_t total = 0;
-  for (std::size_t k = 0; k < held.size(); ++k) {
-    const std::string key = "particles.hold[" + std::to_string(k) + "]";
+  for (std::size_t k = 0; k < held.size(); ++k)
     if (held[k] == 0)
-      throw InputError(key, "holds no particle: no grain's centre lies between lo " + vec_text(boxes[k].lo) +
-                                " and hi " + vec_text(boxes[k].hi));
-    total += held[k];
-  }
-  log::info("particles: " + std::to_string(total) + " of " + std::to_string(sim.n_global) +
-            " held in place (particles.hold)");
+      throw InputError("particles.hold[" + std::to_string(k) + "]",
+                       "holds no particle: no grain's centre lies between lo " + vec_text(boxes[k].lo) +
+                           " and hi " + vec_text(boxes[k].hi));
   sim.held = count_held(sim.particles, sim.comm);
+  log::info("particles: " + std::to_string(sim.held) + " of " + std::to_string(sim.n_global) +
+            " held in place (particles.hold)");
 }
 
 void report_start(const Simulation& sim, Engine& engine, bool resumed) {
