@@ -10,7 +10,6 @@
 #include "kerf/core/error.hpp"
 #include "kerf/core/loaded_libraries.hpp"
 #include "kerf/core/log.hpp"
-#include "kerf/core/number_text.hpp"
 #include "kerf/core/version.hpp"
 #include "kerf/coupling/oscillation_watch.hpp"
 #include "kerf/io/checkpoint.hpp"
@@ -125,20 +124,10 @@ void initial_particles(const Deck& deck, Simulation& sim, const std::filesystem:
   for (std::size_t i = 0; i < sim.particles.n_owned(); ++i) sim.particles.v[i] = v0;
 }
 
-std::string vec_text(const Vec3& v) {
-  return "[" + number_text(v[0], 6) + ", " + number_text(v[1], 6) + ", " + number_text(v[2], 6) + "]";
-}
-
-/// particles.hold: InputError for a box that holds no grain (the deck meant to clamp the bed).
+/// particles.hold: the grains in its boxes held, and said so.
 void hold_deck_particles(const std::vector<HoldBox>& boxes, Simulation& sim) {
   if (boxes.empty()) return;
-  const std::vector<std::int64_t> held = hold_particles(boxes, sim.particles, sim.comm);
-  for (std::size_t k = 0; k < held.size(); ++k)
-    if (held[k] == 0)
-      throw InputError("particles.hold[" + std::to_string(k) + "]",
-                       "holds no particle: no grain's centre lies between lo " + vec_text(boxes[k].lo) +
-                           " and hi " + vec_text(boxes[k].hi));
-  sim.held = count_held(sim.particles, sim.comm);
+  sim.held = hold_particles(boxes, sim.particles, sim.comm);
   log::info("particles: " + std::to_string(sim.held) + " of " + std::to_string(sim.n_global) +
             " held in place (particles.hold)");
 }

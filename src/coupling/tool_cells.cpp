@@ -133,6 +133,21 @@ double patched_share(const DistanceFunction& distance, const Vec3& face_centre, 
 /// A ramp narrower than this is a step (the surface parallel to the face).
 double step_width_of(const Vec3& spacing) { return 1e-9 * spacing.maxCoeff(); }
 
+/// The part of a face inside the surface: 0 or 1 beyond the face's reach, else its patches,
+/// through `memo_of()`'s PatchMemo (asked only for a face the surface crosses).
+template <class MemoOf>
+double face_share_of(const DistanceFunction& distance, const Vec3& face_centre, const Vec3& extent, int axis,
+                     double step_width, MemoOf memo_of) {
+  Vec3 normal;
+  const double d_centre = distance(face_centre, normal);
+  const double reach = face_reach(extent);
+  if (d_centre >= reach) return 0.0;
+  if (d_centre <= -reach) return 1.0;
+  return patched_share(distance, face_centre, extent, axis, step_width, memo_of());
+}
+
+PatchMemo no_memo() { return {}; }
+
 /// A face of the grid by its cell (global, wrapped) and axis, the same on every rank.
 std::size_t face_key(const std::array<int, 3>& cell, const std::array<int, 3>& cells, int axis) {
   const auto at = [](int i) { return static_cast<std::size_t>(i); };
@@ -143,12 +158,7 @@ std::size_t face_key(const std::array<int, 3>& cell, const std::array<int, 3>& c
 
 double face_tool_share(const DistanceFunction& distance, const Vec3& centre, const Vec3& spacing, int axis) {
   const auto [face_centre, extent] = lower_face(centre, spacing, axis);
-  Vec3 normal;
-  const double d_centre = distance(face_centre, normal);
-  const double reach = face_reach(extent);
-  if (d_centre >= reach) return 0.0;
-  if (d_centre <= -reach) return 1.0;
-  return patched_share(distance, face_centre, extent, axis, step_width_of(spacing), PatchMemo{});
+  return face_share_of(distance, face_centre, extent, axis, step_width_of(spacing), no_memo);
 }
 
 double cell_openness(double f) {
@@ -335,23 +345,17 @@ std::array<std::vector<double>, 3> face_tool_shares(const FluidGridSpec& g, cons
     ++cache->exchanges;
   }
   const double step_width = step_width_of(g.spacing);
-  // One face's share of tool t: 0 or 1 beyond the face's reach, else the patches, the
-  // cache's where the tool cannot have reached them since.
+  // One face's share of tool t, through the cache's patches of that face where it keeps them.
   auto tool_share = [&](std::size_t t, std::size_t key, const Vec3& face_centre, const Vec3& extent,
                         int axis) {
     const ToolShape& tool = tools[t];
-    Vec3 normal;
-    const double d_centre = tool.distance(face_centre, normal);
-    const double reach = face_reach(extent);
-    if (d_centre >= reach) return 0.0;
-    if (d_centre <= -reach) return 1.0;
-    PatchMemo memo;
-    if (cache && tool.prescribed) {
+    return face_share_of(tool.distance, face_centre, extent, axis, step_width, [&] {
+      if (!cache || !tool.prescribed) return PatchMemo{};
       FaceShareCache::Face& face = cache->faces[t][key];
       face.exchange = cache->exchanges;
-      memo = {face.patches.data(), &cache->patches_kept, &cache->patches_measured, tool.time, tool.max_speed};
-    }
-    return patched_share(tool.distance, face_centre, extent, axis, step_width, memo);
+      return PatchMemo{face.patches.data(), &cache->patches_kept, &cache->patches_measured, tool.time,
+                       tool.max_speed};
+    });
   };
   const int ring = (ext.n[0] - own.n[0]) / 2;
   const std::ptrdiff_t stride[3] = {1, ext.n[0], static_cast<std::ptrdiff_t>(ext.n[0]) * ext.n[1]};

@@ -1,6 +1,7 @@
 #include "kerf/setup/particle_hold.hpp"
 
 #include "kerf/core/error.hpp"
+#include "kerf/core/number_text.hpp"
 
 namespace kerf {
 
@@ -15,8 +16,7 @@ std::vector<HoldBox> read_hold_boxes(const Deck& deck) {
   return boxes;
 }
 
-std::vector<std::int64_t> hold_particles(const std::vector<HoldBox>& boxes, ParticleStore& p,
-                                         const Comm& comm) {
+std::int64_t hold_particles(const std::vector<HoldBox>& boxes, ParticleStore& p, const Comm& comm) {
   std::vector<std::int64_t> held(boxes.size(), 0);
   for (std::size_t i = 0; i < p.n_owned(); ++i) {
     bool inside = false;
@@ -33,7 +33,12 @@ std::vector<std::int64_t> hold_particles(const std::vector<HoldBox>& boxes, Part
     p.omega[i] = Vec3::Zero();
   }
   comm.sum_in_place(held);
-  return held;
+  for (std::size_t k = 0; k < held.size(); ++k)
+    if (held[k] == 0)
+      throw InputError("particles.hold[" + std::to_string(k) + "]",
+                       "holds no particle: no grain's centre lies between lo " + vec_text(boxes[k].lo) +
+                           " and hi " + vec_text(boxes[k].hi));
+  return count_held(p, comm);
 }
 
 std::int64_t count_held(const ParticleStore& p, const Comm& comm) {

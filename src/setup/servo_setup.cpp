@@ -13,10 +13,6 @@ namespace kerf {
 
 namespace {
 
-std::string vec_text(const Vec3& v) {
-  return "(" + number_text(v.x(), 6) + ", " + number_text(v.y(), 6) + ", " + number_text(v.z(), 6) + ")";
-}
-
 constexpr double kParallelTolerance = 1e-9;  ///< |1 - |n_a . n_b||, |n_a . n_b| of "perpendicular"
 
 /// The surface index of a wall named in area_from: a plane wall, not this wall itself.

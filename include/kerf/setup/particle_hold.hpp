@@ -20,10 +20,10 @@ struct HoldBox {
 std::vector<HoldBox> read_hold_boxes(const Deck& deck);
 
 /// Flags every owned particle whose centre lies in a box kFlagFixed and stops it (v and
-/// omega 0). Collective; returns the particles held per box, over all ranks (a particle in
-/// two boxes counts in both).
-std::vector<std::int64_t> hold_particles(const std::vector<HoldBox>& boxes, ParticleStore& p,
-                                         const Comm& comm);
+/// omega 0). Collective; returns the particles held, over all ranks. InputError naming the
+/// box (particles.hold[k]) when one holds no particle on any rank: the deck meant to clamp
+/// something.
+std::int64_t hold_particles(const std::vector<HoldBox>& boxes, ParticleStore& p, const Comm& comm);
 
 /// Particles flagged kFlagFixed, over all ranks (collective).
 std::int64_t count_held(const ParticleStore& p, const Comm& comm);
