@@ -17,7 +17,8 @@ std::vector<HoldBox> read_hold_boxes(const Deck& deck) {
 }
 
 std::int64_t hold_particles(const std::vector<HoldBox>& boxes, ParticleStore& p, const Comm& comm) {
-  std::vector<std::int64_t> held(boxes.size(), 0);
+  // Per box, then (last) every grain now fixed, once each: one sum over the ranks for both.
+  std::vector<std::int64_t> held(boxes.size() + 1, 0);
   for (std::size_t i = 0; i < p.n_owned(); ++i) {
     bool inside = false;
     for (std::size_t k = 0; k < boxes.size(); ++k) {
@@ -27,18 +28,20 @@ std::int64_t hold_particles(const std::vector<HoldBox>& boxes, ParticleStore& p,
         inside = true;
       }
     }
-    if (!inside) continue;
-    p.flags[i] |= kFlagFixed;
-    p.v[i] = Vec3::Zero();
-    p.omega[i] = Vec3::Zero();
+    if (inside) {
+      p.flags[i] |= kFlagFixed;
+      p.v[i] = Vec3::Zero();
+      p.omega[i] = Vec3::Zero();
+    }
+    if (p.flags[i] & kFlagFixed) ++held.back();
   }
   comm.sum_in_place(held);
-  for (std::size_t k = 0; k < held.size(); ++k)
+  for (std::size_t k = 0; k < boxes.size(); ++k)
     if (held[k] == 0)
       throw InputError("particles.hold[" + std::to_string(k) + "]",
                        "holds no particle: no grain's centre lies between lo " + vec_text(boxes[k].lo) +
                            " and hi " + vec_text(boxes[k].hi));
-  return count_held(p, comm);
+  return held.back();
 }
 
 std::int64_t count_held(const ParticleStore& p, const Comm& comm) {

@@ -20,9 +20,9 @@ struct HoldBox {
 std::vector<HoldBox> read_hold_boxes(const Deck& deck);
 
 /// Flags every owned particle whose centre lies in a box kFlagFixed and stops it (v and
-/// omega 0). Collective; returns the particles held, over all ranks. InputError naming the
-/// box (particles.hold[k]) when one holds no particle on any rank: the deck meant to clamp
-/// something.
+/// omega 0). Collective; returns the particles now fixed over all ranks, each once.
+/// InputError naming the box (particles.hold[k]) when one holds no particle on any rank:
+/// the deck meant to clamp something.
 std::int64_t hold_particles(const std::vector<HoldBox>& boxes, ParticleStore& p, const Comm& comm);
 
 /// Particles flagged kFlagFixed, over all ranks (collective).
