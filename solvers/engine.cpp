@@ -9,6 +9,7 @@
 #include "kerf/core/error.hpp"
 #include "kerf/core/log.hpp"
 #include "kerf/core/number_text.hpp"
+#include "kerf/geometry/grain_crushing.hpp"
 #include "kerf/neighbor/pair_list_builder.hpp"
 #include "kerf/parallel/partitioner.hpp"
 #include "kerf/particles/clump_motion.hpp"
@@ -158,6 +159,11 @@ void Engine::resume() {
   // lists as the uninterrupted run, without touching positions.
   rebuild(false);
   last_balance_step_ = sim_.step;
+  // Grains marked crushed in the step before the checkpoint leave at the next step, as
+  // they would have without the restart.
+  const ParticleStore& p = sim_.particles;
+  for (std::size_t i = 0; i < p.n_owned(); ++i)
+    if (p.flags[i] & kFlagCrushed) ++crush_pending_;
 }
 
 StepFlags Engine::step(bool want_progress) {
@@ -187,19 +193,24 @@ StepFlags Engine::step(bool want_progress) {
   }
 
   // One reduction per step carries the rebuild criterion, the guards and the progress wish.
-  double red[6] = {
-      max_d2,          max_v2, nan_found ? 1.0 : 0.0, last_overlap_ratio_, want_progress ? 1.0 : 0.0,
-      last_step_omega_};
+  double red[7] = {max_d2,
+                   max_v2,
+                   nan_found ? 1.0 : 0.0,
+                   last_overlap_ratio_,
+                   want_progress ? 1.0 : 0.0,
+                   last_step_omega_,
+                   crush_pending_ > 0 ? 1.0 : 0.0};
   {
     ScopedPhase ph(timers_, Phase::Comm);
-    MPI_Allreduce(MPI_IN_PLACE, red, 6, MPI_DOUBLE, MPI_MAX, s.comm.raw());
+    MPI_Allreduce(MPI_IN_PLACE, red, 7, MPI_DOUBLE, MPI_MAX, s.comm.raw());
   }
   flags.progress = red[4] > 0.0;
   flags.max_speed = std::sqrt(red[1]);
   check_guards(red[1], red[2] > 0.0, red[3], red[5]);
 
   const double half_skin = 0.5 * s.skin;
-  const bool due = red[0] > half_skin * half_skin || max_tool_shift(s) > half_skin;
+  // A crushed grain leaves at a list build, before it is pressed again.
+  const bool due = red[0] > half_skin * half_skin || max_tool_shift(s) > half_skin || red[6] > 0.0;
   s.time = t_new;
   if (due) {
     rebuild(true);
@@ -377,6 +388,8 @@ void Engine::apply_due_maintenance() {
   const Vec3 len = s.box.length();
   std::vector<std::uint8_t> keep(p.n_owned(), 1);
   bool any_gone = false;
+  std::int64_t crushed = 0;
+  double crushed_volume = 0.0;
   for (std::size_t i = 0; i < p.n_owned(); ++i) {
     // A clump wraps and leaves as one body, by its centre.
     const bool member = p.is_member(i);
@@ -387,7 +400,12 @@ void Engine::apply_due_maintenance() {
         p.x[i][d] += wrap[d] * len[d];
         if (member) p.body_x[i][d] += wrap[d] * len[d];
       }
-    if (!s.box.inside(member ? p.body_x[i] : p.x[i])) {
+    if (p.flags[i] & kFlagCrushed) {
+      keep[i] = 0;
+      any_gone = true;
+      ++crushed;
+      crushed_volume += 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
+    } else if (!s.box.inside(member ? p.body_x[i] : p.x[i])) {
       keep[i] = 0;
       any_gone = true;
     }
@@ -400,9 +418,32 @@ void Engine::apply_due_maintenance() {
     p.compact_owned(keep);
   }
   gone = s.comm.sum(gone);
-  s.removed += gone;
+  if (!s.crushing_strength.empty()) {
+    crushed = s.comm.sum(crushed);
+    crushed_volume = s.comm.sum(crushed_volume);
+    if (crushed > 0 && s.crushed == 0 && s.comm.root())
+      log::info("step " + std::to_string(s.step) + " (t = " + number_text(s.time, 6) +
+                " s): the first grain crushed (materials.*.crushing_strength); series.csv counts them in "
+                "'crushed'");
+    s.crushed += crushed;
+    s.crushed_volume += crushed_volume;
+    crush_pending_ = 0;
+  }
+  s.removed += gone - crushed;
   s.n_global -= gone;
   s.list_time = s.time;
+}
+
+void Engine::mark_crushed_grains() {
+  Simulation& s = sim_;
+  ParticleStore& p = s.particles;
+  dispatch_contact_model(s.model, [&](auto law) {
+    using Law = decltype(law);
+    find_crushed_grains(p, s.pair_list, s.pairs, s.box, s.surfaces, s.surface_lists, s.crushing_strength,
+                        &Law::elastic_normal_force, crushed_scratch_);
+  });
+  for (const std::uint32_t i : crushed_scratch_) p.flags[i] |= kFlagCrushed;
+  crush_pending_ += static_cast<std::int64_t>(crushed_scratch_.size());
 }
 
 void Engine::maybe_rebalance() {
@@ -493,6 +534,10 @@ void Engine::compute_forces(bool advance) {
       surface_stats_ = compute_surface_forces<Law>(p, s.surfaces, s.surface_lists, s.pairs, s.dt(),
                                                    s.contact_history, advance);
     });
+  }
+  if (advance && !s.crushing_strength.empty()) {
+    ScopedPhase ph(timers_, Phase::Force);
+    mark_crushed_grains();
   }
   last_overlap_ratio_ = std::max(pair_stats_.max_overlap_ratio, surface_stats_.max_overlap_ratio);
   last_step_omega_ = std::max(pair_stats_.step_omega, surface_stats_.step_omega);

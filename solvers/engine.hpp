@@ -93,6 +93,9 @@ class Engine {
   /// once when the interval in use comes to exceed it.
   void follow_coupling_limit();
   void apply_due_maintenance();
+  /// Marks the owned grains a contact presses past their crushing strength; they leave
+  /// at the next list build, which the next step makes due.
+  void mark_crushed_grains();
   void maybe_rebalance();
   void check_guards(double max_v2, bool nan_found, double overlap_ratio, double step_omega);
   /// The first pass of guards.warn_overlap: names the contact on rank 0 (collective).
@@ -112,6 +115,8 @@ class Engine {
   double last_step_omega_ = 0.0;  ///< dt sqrt(k_n / m*) at the deepest contacts
   OverlapRecord overlap_;
   double drag_rate_ = 0.0;
+  std::int64_t crush_pending_ = 0;  ///< owned grains marked crushed, not yet removed
+  std::vector<std::uint32_t> crushed_scratch_;
 };
 
 }  // namespace kerf

@@ -262,6 +262,8 @@ nlohmann::json run_json(const Deck& deck, const Simulation& sim, const Engine& e
               {"final_time", sim.time},
               {"particles", sim.n_global},
               {"removed", sim.removed},
+              {"crushed", sim.crushed},
+              {"crushed_volume", sim.crushed_volume},
               {"rebuilds", sim.rebuilds},
               {"repartitions", engine.repartitions()},
               {"wall_seconds", wall},
@@ -341,6 +343,8 @@ int run_command(const RunOptions& opts) {
     sim.next_gid = meta.next_gid;
     sim.removed = meta.removed;
     sim.rebuilds = meta.rebuilds;
+    sim.crushed = meta.crushed;
+    sim.crushed_volume = meta.crushed_volume;
     sim.held = count_held(sim.particles, comm);
     sim.n_global = meta.n_particles;
     // Checkpoints from before the work column carry none: it starts from 0 there.

@@ -75,6 +75,8 @@ std::vector<std::string> RunOutput::series_columns() const {
     for (const char* a : {"held_fx", "held_fy", "held_fz"}) c.push_back(a);
   if (sim_.fluid.mode == FluidMode::Darcy)
     for (const char* a : {"pore_p_min", "pore_p_max", "cavitated_volume", "fluid_iterations"}) c.push_back(a);
+  if (!sim_.crushing_strength.empty())
+    for (const char* a : {"crushed", "crushed_volume"}) c.push_back(a);
   if (sim_.bonds.model.enabled) {
     for (const char* a : {"bonds", "bonds_broken", "bonds_removed", "damage"}) c.push_back(a);
     for (const DamageRegion& r : sim_.bonds.regions) c.push_back("damage_" + r.name);
@@ -181,6 +183,8 @@ void RunOutput::write_series_row() {
     row.push_back(st.cavitated_volume);
     row.push_back(static_cast<double>(st.iterations));
   }
+  if (!sim_.crushing_strength.empty())
+    row.insert(row.end(), {static_cast<double>(sim_.crushed), sim_.crushed_volume});
   if (bonds.model.enabled) {
     write_cracks();  // counts this row's breaks
     auto damage = [](std::int64_t broken, std::int64_t initial) {
@@ -362,6 +366,8 @@ void RunOutput::write_checkpoint_now(const std::filesystem::path& file) {
   meta.next_gid = sim_.next_gid;
   meta.removed = sim_.removed;
   meta.rebuilds = sim_.rebuilds;
+  meta.crushed = sim_.crushed;
+  meta.crushed_volume = sim_.crushed_volume;
   meta.surface_work = sim_.surface_work;
   meta.tool_wear = tool_wear_words(sim_);
   meta.deck_yaml = deck_yaml_;

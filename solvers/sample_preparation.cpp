@@ -236,6 +236,9 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   // Servo walls stand at their deck poses while the bed forms (the servo starts with the run).
   std::vector<ServoWall> servos;
   std::swap(servos, sim.servos);
+  // Settling is not a load test: no grain crushes while the bed forms.
+  std::vector<double> crushing;
+  std::swap(crushing, sim.crushing_strength);
   Engine engine(sim);
   engine.start();
   const double dt = sim.dt();
@@ -316,6 +319,7 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   sim.materials = deck_materials;
   sim.pairs = run_pairs;
   std::swap(servos, sim.servos);
+  std::swap(crushing, sim.crushing_strength);
   for (auto& [k, tool] : tools)
     sim.surfaces.insert(sim.surfaces.begin() + static_cast<std::ptrdiff_t>(k), std::move(tool));
   sim.surface_lists.clear();

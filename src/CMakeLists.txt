@@ -28,6 +28,7 @@ kerf_add_module(neighbor
 kerf_add_module(geometry
   SOURCES geometry/surface.cpp geometry/surface_contacts.cpp geometry/servo_wall.cpp geometry/triangle_mesh.cpp
           geometry/stl_io.cpp geometry/tool_generators.cpp geometry/mesh_wear.cpp geometry/triangle_bvh.cpp
+          geometry/grain_crushing.cpp
   DEPENDS kerf_contact)
 
 kerf_add_module(io

@@ -392,8 +392,8 @@ void read_region_counts(const H5File& f, const std::string& name, std::int64_t& 
 /// HDF5 needs identical attribute values on every rank, so rank 0's meta is the one written
 /// (the deck text, for one, may only have been read there).
 void broadcast_meta(const Comm& comm, CheckpointMeta& meta) {
-  std::vector<std::int64_t> ints{meta.step, meta.next_gid, meta.removed, meta.rebuilds};
-  std::vector<double> reals{meta.time, meta.dt, meta.list_time};
+  std::vector<std::int64_t> ints{meta.step, meta.next_gid, meta.removed, meta.rebuilds, meta.crushed};
+  std::vector<double> reals{meta.time, meta.dt, meta.list_time, meta.crushed_volume};
   std::vector<char> deck(meta.deck_yaml.begin(), meta.deck_yaml.end());
   std::vector<char> version(meta.version.begin(), meta.version.end());
   comm.broadcast(ints);
@@ -405,9 +405,11 @@ void broadcast_meta(const Comm& comm, CheckpointMeta& meta) {
   meta.next_gid = ints[1];
   meta.removed = ints[2];
   meta.rebuilds = ints[3];
+  meta.crushed = ints[4];
   meta.time = reals[0];
   meta.dt = reals[1];
   meta.list_time = reals[2];
+  meta.crushed_volume = reals[3];
   meta.deck_yaml.assign(deck.begin(), deck.end());
   meta.version.assign(version.begin(), version.end());
 }
@@ -422,6 +424,8 @@ void write_meta(const H5File& f, const CheckpointMeta& meta, int pair_stride, in
   write_attribute(f, "next_gid", meta.next_gid);
   write_attribute(f, "removed", meta.removed);
   write_attribute(f, "rebuilds", meta.rebuilds);
+  write_attribute(f, "crushed", meta.crushed);
+  write_attribute(f, "crushed_volume", meta.crushed_volume);
   write_attribute(f, "n_particles", meta.n_particles);
   write_attribute(f, "ranks", std::int32_t{meta.ranks});
   write_attribute(f, "deck_yaml", meta.deck_yaml);
@@ -450,6 +454,10 @@ CheckpointMeta read_meta(const H5File& f) {
   meta.next_gid = read_attribute<std::int64_t>(f, "next_gid");
   meta.removed = read_attribute<std::int64_t>(f, "removed");
   meta.rebuilds = read_attribute<std::int64_t>(f, "rebuilds");
+  if (H5Aexists(f.file.get(), "crushed") > 0) {
+    meta.crushed = read_attribute<std::int64_t>(f, "crushed");
+    meta.crushed_volume = read_attribute<double>(f, "crushed_volume");
+  }
   meta.n_particles = read_attribute<std::int64_t>(f, "n_particles");
   meta.ranks = read_attribute<std::int32_t>(f, "ranks");
   meta.deck_yaml = read_string_attribute(f, "deck_yaml");

@@ -55,6 +55,7 @@ void configure_materials(const DeckView& root, Simulation& sim) {
     mat.surface_energy = m.real("surface_energy");
     mat.wall_surface_energy = m.real("wall_surface_energy");
     mat.rolling_friction = m.real("rolling_friction");
+    mat.crushing_strength = m.real("crushing_strength");
     if (sim.model == ContactModel::HertzMindlin && !(mat.youngs_modulus > 0.0))
       throw InputError(m.key_path("youngs_modulus"),
                        "contact.model hertz_mindlin needs youngs_modulus > 0 [Pa]");
@@ -64,6 +65,13 @@ void configure_materials(const DeckView& root, Simulation& sim) {
     sim.materials.add(mat);
   }
   if (sim.materials.size() == 0) throw InputError("materials", "at least one material is required");
+  sim.crushing_strength.clear();
+  for (int id = 0; id < sim.materials.size(); ++id)
+    if (sim.materials[id].crushing_strength > 0.0) {
+      for (int k = 0; k < sim.materials.size(); ++k)
+        sim.crushing_strength.push_back(sim.materials[k].crushing_strength);
+      break;
+    }
   std::vector<PairOverride> overrides;
   for (const DeckView& pair : root.sub("contact").items("pairs")) {
     PairOverride o;

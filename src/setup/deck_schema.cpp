@@ -138,6 +138,15 @@ void declare_materials(Section& root) {
       .doc_(
           "rolling resistance mu_r (Ai et al. elastic-plastic spring, torque cap mu_r R* |F_n|); pairs "
           "use the mean, a particle on a wall or tool its own value");
+  m.param("crushing_strength", Type::Real)
+      .unit_("Pa")
+      .default_("0")
+      .non_negative()
+      .doc_(
+          "grain crushing strength sigma_c of the single-grain crushing test: a grain of diameter d "
+          "crushes into unresolved fines and leaves the run when one contact's elastic normal force "
+          "reaches sigma_c d^2 (series.csv 'crushed'; doc/physics.md \"Grain crushing\"); held grains "
+          "and clump members never crush; 0 = never");
 }
 
 void declare_contact(Section& root) {

@@ -165,3 +165,9 @@ add_test(NAME coupling_interval_halved_in_a_bonded_bed
           --set particles.generate.settle_time=0.005 --set fluid.water_depth=30 --set fluid.compressibility=4.5e-12)
 set_tests_properties(coupling_interval_halved_in_a_bonded_bed PROPERTIES LABELS "verification"
   ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+
+# Grain crushing: the criterion against Hertz's force, the crushed grains' removal and count.
+kerf_gtest(test_grain_crushing SOURCES test_grain_crushing.cpp DEPENDS kerf_engine LABEL verification MPI_MAIN
+  TIMEOUT 120)
+kerf_mpi_test(grain_crushing_np2 NP 2 COMMAND $<TARGET_FILE:test_grain_crushing>
+  --gtest_filter=GrainCrushing.CrushedGrainsLeaveTheRunCounted LABEL verification TIMEOUT 120)

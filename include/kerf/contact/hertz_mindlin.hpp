@@ -84,6 +84,11 @@ struct HertzMindlin {
     return c.damp_hertz * std::sqrt(normal_stiffness(c, r_eff, overlap) * m_eff);
   }
 
+  /// Elastic normal force (4/3) E* sqrt(R*) overlap^(3/2), without damping or cohesion.
+  static double elastic_normal_force(const PairCoeffs& c, double r_eff, double overlap) {
+    return (4.0 / 3.0) * c.e_star * std::sqrt(r_eff * overlap) * overlap;
+  }
+
   /// Elastic energy stored in a contact: (8/15) E* sqrt(R*) overlap^(5/2).
   static double normal_energy(const PairCoeffs& c, double r_eff, double overlap) {
     return (8.0 / 15.0) * c.e_star * std::sqrt(r_eff) * std::pow(overlap, 2.5);

@@ -55,6 +55,11 @@ struct LinearSpring {
     return 2.0 * c.zeta * std::sqrt(m_eff) * std::sqrt(c.kn);
   }
 
+  /// Elastic normal force k_n overlap, without damping or cohesion.
+  static double elastic_normal_force(const PairCoeffs& c, double /*r_eff*/, double overlap) {
+    return c.kn * overlap;
+  }
+
   static double normal_energy(const PairCoeffs& c, double /*r_eff*/, double overlap) {
     return 0.5 * c.kn * overlap * overlap;
   }

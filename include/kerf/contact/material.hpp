@@ -21,6 +21,7 @@ struct Material {
   double rolling_friction = 0.0;      ///< mu_r, >= 0 (0: no rolling resistance)
   double surface_energy = 0.0;        ///< J/m^2, DMT pull-off 2 pi Gamma R* with other particles
   double wall_surface_energy = 0.0;   ///< J/m^2, Gamma of a particle of this material on a wall or tool
+  double crushing_strength = 0.0;     ///< Pa, sigma_c: crushes at a contact force sigma_c d^2 (0: never)
 
   double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
 };

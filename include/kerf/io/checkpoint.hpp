@@ -31,6 +31,8 @@ struct CheckpointMeta {
   double list_time = 0.0;  ///< time of the last list build (tool poses of the lists)
   std::int64_t next_gid = 0;
   std::int64_t removed = 0;        ///< particles that left the domain so far
+  std::int64_t crushed = 0;        ///< grains crushed so far (attribute absent before 2026-12-24: 0)
+  double crushed_volume = 0.0;     ///< their solid volume [m^3]
   std::int64_t rebuilds = 0;       ///< list rebuilds so far (a series.csv column)
   std::int64_t n_particles = 0;    ///< global count (filled by write/read)
   int ranks = 1;                   ///< rank count that wrote it (filled by write)

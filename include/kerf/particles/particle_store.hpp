@@ -36,6 +36,7 @@ enum ParticleFlag : std::uint8_t {
   kFlagFixed = 1u << 0,     ///< not integrated (held in place)
   kFlagNoRotate = 1u << 1,  ///< translates but never spins (a sliding block)
   kFlagClump = 1u << 2,     ///< member of a rigid clump: moved with its body, not alone
+  kFlagCrushed = 1u << 3,   ///< crushed (grain_crushing.hpp): leaves the run at the next list build
 };
 
 class ParticleStore {

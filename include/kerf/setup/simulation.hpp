@@ -154,7 +154,12 @@ struct Simulation {
   std::int64_t next_gid = 0;  ///< next unused global id
   std::int64_t n_global = 0;  ///< particles in the run now
   std::int64_t removed = 0;   ///< particles that left the domain
-  std::int64_t held = 0;      ///< particles held in place (particles.hold), all ranks
+  /// Crushing strength sigma_c per material [Pa] (materials.*.crushing_strength; empty
+  /// when no material crushes).
+  std::vector<double> crushing_strength;
+  std::int64_t crushed = 0;     ///< grains crushed so far (all ranks)
+  double crushed_volume = 0.0;  ///< their solid volume [m^3]
+  std::int64_t held = 0;        ///< particles held in place (particles.hold), all ranks
   std::int64_t rebuilds = 0;
   /// Work each surface has done on the particles since t = 0 [J] (series.csv, checkpoints).
   std::vector<double> surface_work;
