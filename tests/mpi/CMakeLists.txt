@@ -107,6 +107,27 @@ add_test(NAME bonded_restart_from_np2_on_np3
           $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/bonded_cut.yaml)
 set_tests_properties(bonded_restart_from_np2_on_np3 PROPERTIES LABELS mpi FIXTURES_REQUIRED bonded_ranks
   PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+# Grain crushing on the bonded cut (sigma_c 1 MPa: 38 grains crushed by step 1000, 55 by
+# 2000): the same bits on 1 and 3 ranks, a restart from step 1000 on 2 ranks continues it
+# bit-exactly, and every grain is in the run, removed or crushed (crushed_check.py).
+set(CRUSHING --set materials.rock.crushing_strength=1e6)
+add_test(NAME crushed_np1
+  COMMAND ${SUPPORT}/run_compare.sh 1 ${WORK}/crushed_np1 - $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/bonded_cut.yaml
+          ${CRUSHING})
+set_tests_properties(crushed_np1 PROPERTIES LABELS mpi FIXTURES_SETUP crushed ENVIRONMENT "${KERF_TEST_ENV}"
+  TIMEOUT 300)
+add_test(NAME crushed_np3
+  COMMAND ${SUPPORT}/run_compare.sh 3 ${WORK}/crushed_np3 ${WORK}/crushed_np1/checkpoint/ckpt_000000002000.h5
+          $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/bonded_cut.yaml ${CRUSHING})
+add_test(NAME crushed_restart_np2
+  COMMAND ${SUPPORT}/restart_check.sh 2 ${WORK}/crushed_np1 ${WORK}/crushed_restart_np2 1000
+          $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/bonded_cut.yaml ${CRUSHING})
+set_tests_properties(crushed_np3 crushed_restart_np2 PROPERTIES LABELS mpi FIXTURES_REQUIRED crushed
+  FIXTURES_SETUP crushed_ranks PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+add_test(NAME crushed_count_and_ranks_identical
+  COMMAND ${KERF_PY} ${SUPPORT}/crushed_check.py ${WORK}/crushed_np1 ${WORK}/crushed_np3)
+set_tests_properties(crushed_count_and_ranks_identical PROPERTIES LABELS mpi
+  FIXTURES_REQUIRED "crushed;crushed_ranks")
 # The overlap warning (guards.warn_overlap, set low so that the gas cut passes it): the run
 # goes on, run.json names the warning once with both particles, and 2 ranks record the
 # same warning and deepest overlap as 1 (the culprit gathered across ranks).
