@@ -30,24 +30,30 @@ foreach(np 2 3 4)
     ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
 endforeach()
 
+# kerf_ranks_and_restart(<name> <deck> [kerf args...]): the deck with those arguments on 1
+# rank (fixture <name>), on 3 ranks to the bits of its step-2000 checkpoint, and restarted
+# from its step 1000 on 2 ranks bit-exactly (fixture <name>_ranks after both).
+function(kerf_ranks_and_restart name deck)
+  add_test(NAME ${name}_np1
+    COMMAND ${SUPPORT}/run_compare.sh 1 ${WORK}/${name}_np1 - $<TARGET_FILE:kerf> ${COMPARE} ${deck} ${ARGN})
+  set_tests_properties(${name}_np1 PROPERTIES LABELS mpi FIXTURES_SETUP ${name} ENVIRONMENT "${KERF_TEST_ENV}"
+    TIMEOUT 300)
+  add_test(NAME ${name}_np3
+    COMMAND ${SUPPORT}/run_compare.sh 3 ${WORK}/${name}_np3 ${WORK}/${name}_np1/checkpoint/ckpt_000000002000.h5
+            $<TARGET_FILE:kerf> ${COMPARE} ${deck} ${ARGN})
+  add_test(NAME ${name}_restart_np2
+    COMMAND ${SUPPORT}/restart_check.sh 2 ${WORK}/${name}_np1 ${WORK}/${name}_restart_np2 1000
+            $<TARGET_FILE:kerf> ${COMPARE} ${deck} ${ARGN})
+  set_tests_properties(${name}_np3 ${name}_restart_np2 PROPERTIES LABELS mpi FIXTURES_REQUIRED ${name}
+    FIXTURES_SETUP ${name}_ranks PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+endfunction()
+
 # The same scene with cohesion, adhesion and rolling resistance (the optional contact
 # parts and the 3 more history doubles of the rolling torque): bit-identical on 1 and 3
 # ranks, and a restart from step 1000 on 2 ranks continues it bit-exactly.
 set(CONTACT_FEATURES --set materials.grain.cohesion=2e4 --set materials.grain.adhesion=1e4
     --set materials.grain.rolling_friction=0.2)
-add_test(NAME decomposition_cohesion_rolling_np1
-  COMMAND ${SUPPORT}/run_compare.sh 1 ${WORK}/features_np1 - $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/gas_cut.yaml
-          ${CONTACT_FEATURES})
-set_tests_properties(decomposition_cohesion_rolling_np1 PROPERTIES LABELS mpi FIXTURES_SETUP features
-  ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
-add_test(NAME decomposition_cohesion_rolling_np3
-  COMMAND ${SUPPORT}/run_compare.sh 3 ${WORK}/features_np3 ${WORK}/features_np1/checkpoint/ckpt_000000002000.h5
-          $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/gas_cut.yaml ${CONTACT_FEATURES})
-add_test(NAME restart_cohesion_rolling_np2
-  COMMAND ${SUPPORT}/restart_check.sh 2 ${WORK}/features_np1 ${WORK}/features_restart_np2 1000
-          $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/gas_cut.yaml ${CONTACT_FEATURES})
-set_tests_properties(decomposition_cohesion_rolling_np3 restart_cohesion_rolling_np2 PROPERTIES LABELS mpi
-  FIXTURES_REQUIRED features PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+kerf_ranks_and_restart(cohesion_rolling ${DECKS}/gas_cut.yaml ${CONTACT_FEATURES})
 
 # Restart: an uninterrupted 2-rank run with checkpoints every 1000 steps and VTK output;
 # restarts from step 1000 on 2 ranks (same count) and on 3 and 1 (N -> M) must give the
@@ -111,19 +117,7 @@ set_tests_properties(bonded_restart_from_np2_on_np3 PROPERTIES LABELS mpi FIXTUR
 # 2000): the same bits on 1 and 3 ranks, a restart from step 1000 on 2 ranks continues it
 # bit-exactly, and every grain is in the run, removed or crushed (crushed_check.py).
 set(CRUSHING --set materials.rock.crushing_strength=1e6)
-add_test(NAME crushed_np1
-  COMMAND ${SUPPORT}/run_compare.sh 1 ${WORK}/crushed_np1 - $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/bonded_cut.yaml
-          ${CRUSHING})
-set_tests_properties(crushed_np1 PROPERTIES LABELS mpi FIXTURES_SETUP crushed ENVIRONMENT "${KERF_TEST_ENV}"
-  TIMEOUT 300)
-add_test(NAME crushed_np3
-  COMMAND ${SUPPORT}/run_compare.sh 3 ${WORK}/crushed_np3 ${WORK}/crushed_np1/checkpoint/ckpt_000000002000.h5
-          $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/bonded_cut.yaml ${CRUSHING})
-add_test(NAME crushed_restart_np2
-  COMMAND ${SUPPORT}/restart_check.sh 2 ${WORK}/crushed_np1 ${WORK}/crushed_restart_np2 1000
-          $<TARGET_FILE:kerf> ${COMPARE} ${DECKS}/bonded_cut.yaml ${CRUSHING})
-set_tests_properties(crushed_np3 crushed_restart_np2 PROPERTIES LABELS mpi FIXTURES_REQUIRED crushed
-  FIXTURES_SETUP crushed_ranks PROCESSORS 2 ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 300)
+kerf_ranks_and_restart(crushed ${DECKS}/bonded_cut.yaml ${CRUSHING})
 add_test(NAME crushed_count_and_ranks_identical
   COMMAND ${KERF_PY} ${SUPPORT}/crushed_check.py ${WORK}/crushed_np1 ${WORK}/crushed_np3)
 set_tests_properties(crushed_count_and_ranks_identical PROPERTIES LABELS mpi
