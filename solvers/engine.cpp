@@ -349,7 +349,11 @@ void Engine::check_guards(double max_v2, bool nan_found, double overlap_ratio, d
     if (overlap) {
       msg << "overlap / radius reached " << c.value << " (limit guards.max_overlap = " << s.guards.max_overlap
           << ") between " << contact_text(c, s.surfaces)
-          << ": the contact is too soft for the load, or a tool moves too fast into the bed";
+          << ": the contact is too soft for the load, or a tool moves too fast into the bed"
+          << (s.crushing_strength.empty()
+                  ? std::string(", or a grain is held in a force chain that nothing relieves (a real grain "
+                                "crushes: materials.<name>.crushing_strength)")
+                  : std::string());
     } else {
       msg << "dt sqrt(k_n / m*) reached " << c.value
           << " (limit guards.max_contact_step = " << s.guards.max_contact_step << ") at the contact of "

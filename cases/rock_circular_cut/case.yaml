@@ -10,6 +10,7 @@
 #     one haul per blade (10.3 mm) inside this blade's circle at the axis' height;
 #   - a slab 8 mm (4 grains) wide, periodic across the blades, of 2 mm grains.
 # Depth: --set fluid.water_depth=30 (default 0). Dry: --set fluid.mode=off.
+# Without grain crushing: --set materials.rock.crushing_strength=0.
 # Worn blade (a 2 mm wear flat): --set tools[1].edge=[0.02609,0.004,0.014166] (see tools[1]).
 # Finer (1 mm grains, about 8x the grains and 2x the steps; 4 mm cells stay 2 diameters+):
 #   --set particles.generate.radius_min=0.45e-3 --set particles.generate.radius_max=0.55e-3
@@ -28,6 +29,11 @@ time:
   duration: 0.018            # 33 deg of rotation at 32.4 rad/s: the blade from 44 to 77 deg (it leaves the bed at 75.5)
   dt_fraction: 0.25          # of the bond time (stable limit 0.4), as rock_linear_cut
 materials:
+  rock:
+    # A grain crushes at a contact force of sigma_c d^2, about 1 kN on a 2 mm grain: a model
+    # parameter, not the rock's, that ends the jams a force chain to the end wall made
+    # (README.md "Grain crushing"); 0 gives the runs before 2026-12-24 (later).
+    crushing_strength: 2.5e8
   steel:
     density: 7850
     youngs_modulus: 2.0e11
