@@ -36,6 +36,13 @@ kerf_case_smoke(rock_linear_cut_dry rock_linear_cut/case.yaml "blade_fx blade_fz
     --set fluid.mode=off)
 kerf_case_smoke(rock_linear_cut_2000m rock_linear_cut/case.yaml "blade_fx blade_water_fx pore_p_min damage"
     ${SMOKE_ROCK} --set fluid.water_depth=2000 --set fluid.cell_size=6e-3)
+# debris.py reads the wet smoke run's final checkpoint and prints one row for it.
+set_tests_properties(case_smoke_rock_linear_cut_2000m PROPERTIES FIXTURES_SETUP rock_linear_cut_2000m_run)
+add_test(NAME case_debris_rock_linear_cut
+  COMMAND bash -c "${KERF_PY} '${PROJECT_SOURCE_DIR}/cases/rock_linear_cut/debris.py' \
+'${CWORK}/rock_linear_cut_2000m' | grep -E '^ *[0-9.]+mm +-?[0-9]+N'")
+set_tests_properties(case_debris_rock_linear_cut PROPERTIES LABELS regression
+  FIXTURES_REQUIRED rock_linear_cut_2000m_run ENVIRONMENT "${KERF_TEST_ENV}" TIMEOUT 60)
 # rock_pdc_cut: an 8 x 4 x 6 mm bed, the cutter clear of it; the wet smoke's bed has a
 # mean grain a few um over the case's 1 mm, so it takes 2.1 mm cells (2 mm would be refused).
 set(SMOKE_PDC --set particles.generate.region_hi=[0.008,0.004,0.006] --set walls[1].point=[0.008,0,0]
