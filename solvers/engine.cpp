@@ -350,7 +350,7 @@ void Engine::check_guards(double max_v2, bool nan_found, double overlap_ratio, d
       msg << "overlap / radius reached " << c.value << " (limit guards.max_overlap = " << s.guards.max_overlap
           << ") between " << contact_text(c, s.surfaces)
           << ": the contact is too soft for the load, or a tool moves too fast into the bed"
-          << (s.crushing_strength.empty()
+          << (s.crushing.empty()
                   ? std::string(", or a grain is held in a force chain that nothing relieves (a real grain "
                                 "crushes: materials.<name>.crushing_strength)")
                   : std::string());
@@ -422,7 +422,7 @@ void Engine::apply_due_maintenance() {
     p.compact_owned(keep);
   }
   gone = s.comm.sum(gone);
-  if (!s.crushing_strength.empty()) {
+  if (!s.crushing.empty()) {
     crushed = s.comm.sum(crushed);
     crushed_volume = s.comm.sum(crushed_volume);
     if (crushed > 0 && s.crushed == 0 && s.comm.root())
@@ -443,7 +443,7 @@ void Engine::mark_crushed_grains() {
   ParticleStore& p = s.particles;
   dispatch_contact_model(s.model, [&](auto law) {
     using Law = decltype(law);
-    find_crushed_grains(p, s.pair_list, s.pairs, s.box, s.surfaces, s.surface_lists, s.crushing_strength,
+    find_crushed_grains(p, s.pair_list, s.pairs, s.box, s.surfaces, s.surface_lists, s.crushing,
                         &Law::elastic_normal_force, crushed_scratch_);
   });
   for (const std::uint32_t i : crushed_scratch_) p.flags[i] |= kFlagCrushed;
@@ -539,7 +539,7 @@ void Engine::compute_forces(bool advance) {
                                                    s.contact_history, advance);
     });
   }
-  if (advance && !s.crushing_strength.empty()) {
+  if (advance && !s.crushing.empty()) {
     ScopedPhase ph(timers_, Phase::Force);
     mark_crushed_grains();
   }

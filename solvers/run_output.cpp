@@ -75,7 +75,7 @@ std::vector<std::string> RunOutput::series_columns() const {
     for (const char* a : {"held_fx", "held_fy", "held_fz"}) c.push_back(a);
   if (sim_.fluid.mode == FluidMode::Darcy)
     for (const char* a : {"pore_p_min", "pore_p_max", "cavitated_volume", "fluid_iterations"}) c.push_back(a);
-  if (!sim_.crushing_strength.empty())
+  if (!sim_.crushing.empty())
     for (const char* a : {"crushed", "crushed_volume"}) c.push_back(a);
   if (sim_.bonds.model.enabled) {
     for (const char* a : {"bonds", "bonds_broken", "bonds_removed", "damage"}) c.push_back(a);
@@ -183,8 +183,7 @@ void RunOutput::write_series_row() {
     row.push_back(st.cavitated_volume);
     row.push_back(static_cast<double>(st.iterations));
   }
-  if (!sim_.crushing_strength.empty())
-    row.insert(row.end(), {static_cast<double>(sim_.crushed), sim_.crushed_volume});
+  if (!sim_.crushing.empty()) row.insert(row.end(), {static_cast<double>(sim_.crushed), sim_.crushed_volume});
   if (bonds.model.enabled) {
     write_cracks();  // counts this row's breaks
     auto damage = [](std::int64_t broken, std::int64_t initial) {

@@ -237,8 +237,8 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   std::vector<ServoWall> servos;
   std::swap(servos, sim.servos);
   // Settling is not a load test: no grain crushes while the bed forms.
-  std::vector<double> crushing;
-  std::swap(crushing, sim.crushing_strength);
+  std::vector<CrushingLaw> crushing;
+  std::swap(crushing, sim.crushing);
   Engine engine(sim);
   engine.start();
   const double dt = sim.dt();
@@ -319,7 +319,7 @@ PreparedBed prepare_bed(const Deck& deck, Simulation& sim) {
   sim.materials = deck_materials;
   sim.pairs = run_pairs;
   std::swap(servos, sim.servos);
-  std::swap(crushing, sim.crushing_strength);
+  std::swap(crushing, sim.crushing);
   for (auto& [k, tool] : tools)
     sim.surfaces.insert(sim.surfaces.begin() + static_cast<std::ptrdiff_t>(k), std::move(tool));
   sim.surface_lists.clear();

@@ -9,9 +9,6 @@ namespace kerf {
 
 namespace {
 
-/// Uniform in (0, 1] from 53 bits.
-double unit_open(std::uint64_t bits) { return (static_cast<double>(bits >> 11) + 1.0) * 0x1.0p-53; }
-
 double truncated(double mean, double sd, double z) {
   z = std::clamp(z, -3.0, 3.0);
   return std::max(mean + sd * z, 1e-3 * mean);

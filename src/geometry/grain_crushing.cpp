@@ -6,37 +6,37 @@
 
 namespace kerf {
 
-bool can_crush(const ParticleStore& p, std::size_t i, std::span<const double> strength) {
+bool can_crush(const ParticleStore& p, std::size_t i, std::span<const CrushingLaw> laws) {
   if (i >= p.n_owned()) return false;
   if ((p.flags[i] & (kFlagFixed | kFlagClump | kFlagCrushed)) != 0) return false;
-  return strength[static_cast<std::size_t>(p.material[i])] > 0.0;
+  return laws[static_cast<std::size_t>(p.material[i])].crushes();
 }
 
 namespace {
 
-/// sigma_c d^2 of grain i.
-double crushing_force(const ParticleStore& p, std::size_t i, std::span<const double> strength) {
+/// sigma d^2 of grain i, sigma its own strength.
+double crushing_force(const ParticleStore& p, std::size_t i, std::span<const CrushingLaw> laws) {
   const double d = 2.0 * p.radius[i];
-  return strength[static_cast<std::size_t>(p.material[i])] * d * d;
+  return laws[static_cast<std::size_t>(p.material[i])].grain_strength(p.gid[i], d) * d * d;
 }
 
 /// Marks i when the elastic force `fn` reaches its crushing force.
-void judge(const ParticleStore& p, std::size_t i, double fn, std::span<const double> strength,
+void judge(const ParticleStore& p, std::size_t i, double fn, std::span<const CrushingLaw> laws,
            std::vector<std::uint8_t>& mark) {
-  if (can_crush(p, i, strength) && !mark[i] && fn >= crushing_force(p, i, strength)) mark[i] = 1;
+  if (can_crush(p, i, laws) && !mark[i] && fn >= crushing_force(p, i, laws)) mark[i] = 1;
 }
 
 void judge_pairs(const ParticleStore& p, const PairList& list, const PairTable& table, const Box& box,
-                 std::span<const double> strength, ElasticNormalForce force,
+                 std::span<const CrushingLaw> laws, ElasticNormalForce force,
                  std::vector<std::uint8_t>& mark) {
   const Vec3 box_length = box.length();
   const bool periodic = box.any_periodic();
   for (std::size_t k = 0; k < list.order.size(); ++k) {
     const std::uint32_t i = list.order[k];
-    const bool crush_i = can_crush(p, i, strength);
+    const bool crush_i = can_crush(p, i, laws);
     for (std::uint32_t e = list.row_start[k]; e < list.row_start[k + 1]; ++e) {
       const std::uint32_t j = list.partner[e];
-      if (!crush_i && !can_crush(p, j, strength)) continue;
+      if (!crush_i && !can_crush(p, j, laws)) continue;
       // The separation as the force loop forms it (pair_forces.hpp).
       Vec3 d = p.x[i] - p.x[j];
       if (periodic && p.image[i] != p.image[j])
@@ -48,14 +48,14 @@ void judge_pairs(const ParticleStore& p, const PairList& list, const PairTable& 
       const double overlap = rsum - std::sqrt(dist2);
       const double r_eff = p.radius[i] * p.radius[j] / rsum;
       const double fn = force(table(p.material[i], p.material[j]), r_eff, overlap);
-      judge(p, i, fn, strength, mark);
-      judge(p, j, fn, strength, mark);
+      judge(p, i, fn, laws, mark);
+      judge(p, j, fn, laws, mark);
     }
   }
 }
 
 void judge_surfaces(const ParticleStore& p, const SurfaceSet& surfaces, const std::vector<SurfaceList>& lists,
-                    const PairTable& table, std::span<const double> strength, ElasticNormalForce force,
+                    const PairTable& table, std::span<const CrushingLaw> laws, ElasticNormalForce force,
                     std::vector<std::uint8_t>& mark) {
   MeshScratch scratch;
   std::vector<MeshContact> found;
@@ -66,19 +66,19 @@ void judge_surfaces(const ParticleStore& p, const SurfaceSet& surfaces, const st
     const Pose pose = surf.pose();
     for (std::size_t k = 0; k < list.particle.size(); ++k) {
       const std::uint32_t i = list.particle[k];
-      if (!can_crush(p, i, strength)) continue;
+      if (!can_crush(p, i, laws)) continue;
       const double r = p.radius[i];
       const PairCoeffs& c = table.surface(p.material[i], surf.material());
       if (mesh != nullptr) {
         const std::span<const std::uint32_t> cand(list.cand.data() + list.cand_start[k],
                                                   list.cand_start[k + 1] - list.cand_start[k]);
         mesh->contacts(pose.to_rest(p.x[i]), r, cand, scratch, found);
-        for (const MeshContact& m : found) judge(p, i, force(c, r, r - m.distance), strength, mark);
+        for (const MeshContact& m : found) judge(p, i, force(c, r, r - m.distance), laws, mark);
         continue;
       }
       Vec3 normal, point;
       const double dist = surf.signed_distance(p.x[i], normal, point);
-      if (dist < r) judge(p, i, force(c, r, r - dist), strength, mark);
+      if (dist < r) judge(p, i, force(c, r, r - dist), laws, mark);
     }
   }
 }
@@ -87,12 +87,12 @@ void judge_surfaces(const ParticleStore& p, const SurfaceSet& surfaces, const st
 
 void find_crushed_grains(const ParticleStore& p, const PairList& pairs, const PairTable& table,
                          const Box& box, const SurfaceSet& surfaces,
-                         const std::vector<SurfaceList>& surface_lists, std::span<const double> strength,
+                         const std::vector<SurfaceList>& surface_lists, std::span<const CrushingLaw> laws,
                          ElasticNormalForce force, std::vector<std::uint32_t>& crushed) {
   crushed.clear();
   std::vector<std::uint8_t> mark(p.n_owned(), 0);
-  judge_pairs(p, pairs, table, box, strength, force, mark);
-  judge_surfaces(p, surfaces, surface_lists, table, strength, force, mark);
+  judge_pairs(p, pairs, table, box, laws, force, mark);
+  judge_surfaces(p, surfaces, surface_lists, table, laws, force, mark);
   for (std::size_t i = 0; i < mark.size(); ++i)
     if (mark[i]) crushed.push_back(static_cast<std::uint32_t>(i));
 }

@@ -147,6 +147,26 @@ void declare_materials(Section& root) {
           "crushes into unresolved fines and leaves the run when one contact's elastic normal force "
           "reaches sigma_c d^2 (series.csv 'crushed'; doc/physics.md \"Grain crushing\"); held grains "
           "and clump members never crush; 0 = never");
+  m.param("crushing_weibull_modulus", Type::Real)
+      .unit_("-")
+      .default_("0")
+      .non_negative()
+      .doc_(
+          "Weibull modulus m of the grains' crushing strengths (McDowell and Bolton): each grain's own "
+          "sigma = crushing_strength (d/d0)^(-3/m) (-ln U)^(1/m), U uniform from its id, so that a "
+          "fraction exp(-(d/d0)^3 (sigma/crushing_strength)^m) of grains of diameter d survives sigma; "
+          "0 = every grain has crushing_strength");
+  m.param("crushing_reference_diameter", Type::Real)
+      .unit_("m")
+      .default_("0")
+      .non_negative()
+      .doc_(
+          "d0: the diameter whose characteristic strength is crushing_strength (needed with a Weibull "
+          "modulus)");
+  m.param("crushing_seed", Type::Int)
+      .default_("1")
+      .non_negative()
+      .doc_("seed of the grains' Weibull strengths");
 }
 
 void declare_contact(Section& root) {

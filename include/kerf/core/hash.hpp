@@ -13,4 +13,7 @@ inline std::uint64_t splitmix64(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
+/// A double in (0, 1] from the top 53 bits.
+inline double unit_open(std::uint64_t bits) { return (static_cast<double>(bits >> 11) + 1.0) * 0x1.0p-53; }
+
 }  // namespace kerf

@@ -8,6 +8,7 @@
 
 #include "kerf/contact/bond_forces.hpp"
 #include "kerf/contact/contact_models.hpp"
+#include "kerf/contact/crushing_law.hpp"
 #include "kerf/contact/material.hpp"
 #include "kerf/contact/pair_coeffs.hpp"
 #include "kerf/core/box.hpp"
@@ -154,9 +155,8 @@ struct Simulation {
   std::int64_t next_gid = 0;  ///< next unused global id
   std::int64_t n_global = 0;  ///< particles in the run now
   std::int64_t removed = 0;   ///< particles that left the domain
-  /// Crushing strength sigma_c per material [Pa] (materials.*.crushing_strength; empty
-  /// when no material crushes).
-  std::vector<double> crushing_strength;
+  /// Each material's crushing law (materials.*.crushing_*; empty when no material crushes).
+  std::vector<CrushingLaw> crushing;
   std::int64_t crushed = 0;     ///< grains crushed so far (all ranks)
   double crushed_volume = 0.0;  ///< their solid volume [m^3]
   std::int64_t held = 0;        ///< particles held in place (particles.hold), all ranks
