@@ -163,7 +163,7 @@ void Engine::resume() {
   // they would have without the restart.
   const ParticleStore& p = sim_.particles;
   for (std::size_t i = 0; i < p.n_owned(); ++i)
-    if (p.flags[i] & kFlagCrushed) ++crush_pending_;
+    if (p.flags[i] & kFlagCrushed) crush_pending_ = true;
 }
 
 StepFlags Engine::step(bool want_progress) {
@@ -199,7 +199,7 @@ StepFlags Engine::step(bool want_progress) {
                    last_overlap_ratio_,
                    want_progress ? 1.0 : 0.0,
                    last_step_omega_,
-                   crush_pending_ > 0 ? 1.0 : 0.0};
+                   crush_pending_ ? 1.0 : 0.0};
   {
     ScopedPhase ph(timers_, Phase::Comm);
     MPI_Allreduce(MPI_IN_PLACE, red, 7, MPI_DOUBLE, MPI_MAX, s.comm.raw());
@@ -421,17 +421,20 @@ void Engine::apply_due_maintenance() {
     gone = static_cast<std::int64_t>(std::count(keep.begin(), keep.end(), 0));
     p.compact_owned(keep);
   }
-  gone = s.comm.sum(gone);
+  // One sum over the ranks: the grains gone, those of them crushed, and their volume.
+  std::vector<double> sums = {static_cast<double>(gone), static_cast<double>(crushed), crushed_volume};
+  s.comm.sum_in_place(sums);
+  gone = std::llround(sums[0]);
+  crushed = std::llround(sums[1]);
+  crushed_volume = sums[2];
   if (!s.crushing.empty()) {
-    crushed = s.comm.sum(crushed);
-    crushed_volume = s.comm.sum(crushed_volume);
     if (crushed > 0 && s.crushed == 0 && s.comm.root())
       log::info("step " + std::to_string(s.step) + " (t = " + number_text(s.time, 6) +
                 " s): the first grain crushed (materials.*.crushing_strength); series.csv counts them in "
                 "'crushed'");
     s.crushed += crushed;
     s.crushed_volume += crushed_volume;
-    crush_pending_ = 0;
+    crush_pending_ = false;
   }
   s.removed += gone - crushed;
   s.n_global -= gone;
@@ -447,7 +450,7 @@ void Engine::mark_crushed_grains() {
                         &Law::elastic_normal_force, crushed_scratch_);
   });
   for (const std::uint32_t i : crushed_scratch_) p.flags[i] |= kFlagCrushed;
-  crush_pending_ += static_cast<std::int64_t>(crushed_scratch_.size());
+  if (!crushed_scratch_.empty()) crush_pending_ = true;
 }
 
 void Engine::maybe_rebalance() {

@@ -115,7 +115,7 @@ class Engine {
   double last_step_omega_ = 0.0;  ///< dt sqrt(k_n / m*) at the deepest contacts
   OverlapRecord overlap_;
   double drag_rate_ = 0.0;
-  std::int64_t crush_pending_ = 0;  ///< owned grains marked crushed, not yet removed
+  bool crush_pending_ = false;  ///< an owned grain is marked crushed and not yet removed
   std::vector<std::uint32_t> crushed_scratch_;
 };
 

@@ -55,13 +55,12 @@ void configure_materials(const DeckView& root, Simulation& sim) {
     mat.surface_energy = m.real("surface_energy");
     mat.wall_surface_energy = m.real("wall_surface_energy");
     mat.rolling_friction = m.real("rolling_friction");
-    mat.crushing_strength = m.real("crushing_strength");
-    mat.crushing_weibull_modulus = m.real("crushing_weibull_modulus");
-    mat.crushing_reference_diameter = m.real("crushing_reference_diameter");
-    mat.crushing_seed = m.integer("crushing_seed");
-    if (mat.crushing_weibull_modulus > 0.0 && !(mat.crushing_reference_diameter > 0.0))
+    mat.crushing = {m.real("crushing_strength"), m.real("crushing_weibull_modulus"),
+                    m.real("crushing_reference_diameter"),
+                    static_cast<std::uint64_t>(m.integer("crushing_seed"))};
+    if (mat.crushing.weibull_modulus > 0.0 && !(mat.crushing.reference_diameter > 0.0))
       throw InputError(m.key_path("crushing_reference_diameter"),
-                       "crushing_weibull_modulus " + number_text(mat.crushing_weibull_modulus, 6) +
+                       "crushing_weibull_modulus " + number_text(mat.crushing.weibull_modulus, 6) +
                            " needs the diameter d0 at which crushing_strength is the characteristic "
                            "strength, > 0 [m]");
     if (sim.model == ContactModel::HertzMindlin && !(mat.youngs_modulus > 0.0))
@@ -73,15 +72,11 @@ void configure_materials(const DeckView& root, Simulation& sim) {
     sim.materials.add(mat);
   }
   if (sim.materials.size() == 0) throw InputError("materials", "at least one material is required");
+  // The laws in force: one per material, or none at all where no material crushes.
   sim.crushing.clear();
   for (int id = 0; id < sim.materials.size(); ++id)
-    if (sim.materials[id].crushing_strength > 0.0) {
-      for (int k = 0; k < sim.materials.size(); ++k) {
-        const Material& mk = sim.materials[k];
-        sim.crushing.push_back({mk.crushing_strength, mk.crushing_weibull_modulus,
-                                mk.crushing_reference_diameter,
-                                static_cast<std::uint64_t>(mk.crushing_seed)});
-      }
+    if (sim.materials[id].crushing.crushes()) {
+      for (int k = 0; k < sim.materials.size(); ++k) sim.crushing.push_back(sim.materials[k].crushing);
       break;
     }
   std::vector<PairOverride> overrides;

@@ -15,8 +15,8 @@ namespace {
 PairTable mixed_table() {
   MaterialTable m;
   // Cohesion and rolling friction are read only by the kernels with those features.
-  Material sand{"sand", 2650, 5e7, 0.3, 0.3, 0.5, 1e4, 0.0, 2e4, 1e4, 0.3};
-  Material steel{"steel", 7850, 2e9, 0.28, 0.6, 0.4, 3e4, 1e4, 0.0, 0.0, 0.1};
+  Material sand{"sand", 2650, 5e7, 0.3, 0.3, 0.5, 1e4, 0.0, 2e4, 1e4, 0.3, 0.0, 0.0, {}};
+  Material steel{"steel", 7850, 2e9, 0.28, 0.6, 0.4, 3e4, 1e4, 0.0, 0.0, 0.1, 0.0, 0.0, {}};
   sand.surface_energy = 0.05;  // the DMT pull-off on top of the linear cohesion
   m.add(sand);
   m.add(steel);

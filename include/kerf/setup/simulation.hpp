@@ -155,7 +155,8 @@ struct Simulation {
   std::int64_t next_gid = 0;  ///< next unused global id
   std::int64_t n_global = 0;  ///< particles in the run now
   std::int64_t removed = 0;   ///< particles that left the domain
-  /// Each material's crushing law (materials.*.crushing_*; empty when no material crushes).
+  /// The crushing laws in force, one per material (Material::crushing), or empty: no
+  /// material crushes, or sample preparation, which crushes nothing.
   std::vector<CrushingLaw> crushing;
   std::int64_t crushed = 0;     ///< grains crushed so far (all ranks)
   double crushed_volume = 0.0;  ///< their solid volume [m^3]
